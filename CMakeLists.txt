@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(tilth VERSION 0.1.0 LANGUAGES CXX)
+
+# Why: every timed or demo run must be optimised; tests may pick Debug explicitly.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TILTH_WERROR "Treat compiler warnings as errors" OFF)
+option(TILTH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TILTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TILTH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+find_package(PkgConfig REQUIRED)
+# Why: Debian ships both precisions; only this module adds BT_USE_DOUBLE_PRECISION (STACK.md).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PNG REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our own targets only (not for third-party headers included as SYSTEM).
+add_library(tilth_warnings INTERFACE)
+target_compile_options(tilth_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
+if(TILTH_WERROR)
+  target_compile_options(tilth_warnings INTERFACE -Werror)
+endif()
+if(TILTH_SANITIZE)
+  target_compile_options(tilth_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(tilth_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+set(TILTH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+add_subdirectory(src)
+
+if(TILTH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(TILTH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tools/bench)
+endif()

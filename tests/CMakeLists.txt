@@ -1,0 +1,14 @@
+# Tests mirror src/: tests/<module>/ tests src/<module>/.
+# TILTH_TEST_DATA points the tests at the repository's models, meshes and scenes.
+function(tilth_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main tilth_warnings)
+  target_compile_definitions(${name} PRIVATE TILTH_SOURCE_DIR="${TILTH_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(module core scene model mbd dem couple render post app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

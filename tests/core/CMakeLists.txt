@@ -1,0 +1,2 @@
+tilth_add_test(core_units_test units_test.cpp)
+target_link_libraries(core_units_test PRIVATE tilth_core)
