@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TILTH_WERROR "Treat compiler warnings as errors" OFF)
 option(TILTH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TILTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(TILTH_SKIP_MODULES "" CACHE STRING "Modules under src/ not to build (development aid)")
 option(TILTH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 
 find_package(PkgConfig REQUIRED)
@@ -44,6 +45,10 @@ endif()
 
 set(TILTH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
+# Mesh and model generators (parametric sources of the committed STL/URDF files).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/meshgen/CMakeLists.txt AND NOT meshgen IN_LIST TILTH_SKIP_MODULES)
+  add_subdirectory(tools/meshgen)
+endif()
 
 if(TILTH_BUILD_TESTS)
   enable_testing()

@@ -7,8 +7,10 @@ function(tilth_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(support)
+
 foreach(module core scene model mbd dem couple render post app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST TILTH_SKIP_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()

@@ -1,0 +1,8 @@
+add_library(tilth_app_lib commands.cpp progress.cpp summary.cpp)
+target_compile_definitions(tilth_app_lib PUBLIC TILTH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tilth_app_lib PUBLIC tilth_couple tilth_scene CLI11::CLI11 OpenMP::OpenMP_CXX PRIVATE tilth_warnings)
+
+add_executable(tilth main.cpp)
+target_link_libraries(tilth PRIVATE tilth_app_lib tilth_warnings)
+# The program lands at build/tilth so README commands stay short.
+set_target_properties(tilth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

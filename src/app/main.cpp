@@ -1,0 +1,58 @@
+// tilth: simulates agricultural implements working a bed of soil, straw and additives.
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "app/version.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  using namespace tilth;
+  CLI::App cli{"tilth: agricultural implements in soil, straw and additives (Bullet + DEM)"};
+  cli.set_version_flag("--version", std::string("tilth ") + app::kVersion);
+  cli.require_subcommand(1);
+
+  app::RunOptions opt;
+  std::vector<std::string> sets;
+  auto add_scene_options = [&](CLI::App* sub) {
+    sub->add_option("SCENE", opt.scene, "scene file (YAML)")->required();
+    sub->add_option(
+        "--set", sets,
+        "override a value: NAME=VALUE sets a scene parameter, dotted.path=VALUE any other "
+        "value (e.g. --set machine.drives.crank.speed=150rpm)");
+  };
+  CLI::App* run = cli.add_subcommand("run", "run a scene, writing log.csv and summary.json");
+  add_scene_options(run);
+  run->add_option("--out", opt.out, "output folder (default out/<scene name>)");
+  run->add_option("--end", opt.end, "simulated time to stop at, s (default: the scene's time.end)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--threads", opt.threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  CLI::App* check =
+      cli.add_subcommand("check", "validate a scene and print what the run will hold and cost");
+  add_scene_options(check);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = cli.exit(e);
+    // CLI11 returns 0 for --help and --version; every real parse error is bad input.
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    for (const std::string& s : sets) opt.overrides.push_back(app::parse_override(s));
+    if (run->parsed()) return app::run_command(opt);
+    return app::check_command(opt);
+  } catch (const InputError& e) {
+    std::cerr << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const NumericalError& e) {
+    std::cerr << "tilth: " << e.what() << '\n';
+    return kExitNumerical;
+  } catch (const std::exception& e) {
+    std::cerr << "tilth: error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,53 @@
+#include "app/summary.h"
+
+#include "app/version.h"
+
+namespace tilth::app {
+
+Summary::Summary(const model::Model& m, std::string path) : path_(std::move(path)) {
+  json_ = post::Json::object();
+  json_["tilth_version"] = kVersion;
+  json_["scene"] = m.scene.file;
+  json_["name"] = m.scene.name;
+  json_["status"] = "running";
+  post::Json params = post::Json::object();
+  for (const scene::Param& p : m.scene.params) {
+    post::Json pj = post::Json::object();
+    pj["value_si"] = p.value.value;
+    pj["unit_si"] = p.value.dimension.str();
+    pj["text"] = p.text;
+    pj["overridden"] = p.overridden;
+    params[p.name] = pj;
+  }
+  json_["params"] = params;
+  json_["settings"] = post::yaml_to_json(m.scene.settings);
+  json_["machine"]["urdf"] = m.machine.urdf;
+  json_["machine"]["mass_kg"] = m.machine.total_mass();
+  json_["time"]["mbd_dt_s"] = m.scene.time.mbd_dt;
+  json_["time"]["end_s"] = m.scene.time.end;
+}
+
+void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
+  json_["run"]["steps"] = sim.steps();
+  json_["run"]["simulated_s"] = sim.time();
+  json_["run"]["wall_s"] = wall_seconds;
+  post::Json signals = post::Json::object();
+  for (std::size_t i = 1; i < sim.columns().size(); ++i) {
+    const couple::SignalStats& s = sim.stats()[i];
+    post::Json sj = post::Json::object();
+    sj["mean"] = s.mean();
+    sj["min"] = s.min;
+    sj["max"] = s.max;
+    sj["rms"] = s.rms();
+    signals[sim.columns()[i]] = sj;
+  }
+  json_["signals"] = signals;
+}
+
+void Summary::write(const std::string& status, const std::string& message) {
+  json_["status"] = status;
+  if (!message.empty()) json_["message"] = message;
+  post::write_atomically(path_, json_.dump());
+}
+
+}  // namespace tilth::app

@@ -1,0 +1,25 @@
+// summary.json: what was run (scene, version, settings after overrides), how it went
+// (status, steps, simulated and wall time) and the statistics of the logged signals.
+#pragma once
+
+#include <string>
+
+#include "couple/simulation.h"
+#include "model/model.h"
+#include "post/json.h"
+
+namespace tilth::app {
+
+class Summary {
+ public:
+  Summary(const model::Model& model, std::string path);
+  void set_run(const couple::Simulation& sim, double wall_seconds);
+  // Rewrites the file atomically with `status` ("running", "complete", "failed").
+  void write(const std::string& status, const std::string& message = "");
+
+ private:
+  std::string path_;
+  post::Json json_;
+};
+
+}  // namespace tilth::app

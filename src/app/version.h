@@ -1,0 +1,6 @@
+// The tilth version, set by CMake from project(VERSION).
+#pragma once
+
+namespace tilth::app {
+inline constexpr const char* kVersion = TILTH_VERSION;
+}

@@ -1,0 +1,57 @@
+// Simulation::advance(until): steps the machine (and, from issue 4 on, the bed) and runs
+// the probes (CSV log rows, statistics) at their own intervals.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mbd/multibody.h"
+#include "model/model.h"
+#include "post/csv_log.h"
+
+namespace tilth::couple {
+
+// Running mean, extremes and rms of one logged signal.
+struct SignalStats {
+  long count = 0;
+  double sum = 0.0, sum_sq = 0.0;
+  double min = 0.0, max = 0.0;
+  void add(double v);
+  double mean() const { return count ? sum / static_cast<double>(count) : 0.0; }
+  double rms() const;
+};
+
+class Simulation {
+ public:
+  // `log_path` empty: no CSV (tests).
+  Simulation(const model::Model& model, const std::string& log_path);
+
+  // Steps until the simulated time reaches `until` (s). Throws NumericalError.
+  void advance(double until);
+  double time() const { return mbd_.time(); }
+  long steps() const { return mbd_.steps(); }
+
+  const mbd::Multibody& machine() const { return mbd_; }
+  mbd::Multibody& machine() { return mbd_; }
+  const std::vector<std::string>& columns() const { return columns_; }
+  // Statistics per logged column (same order as columns()), over the logged rows.
+  const std::vector<SignalStats>& stats() const { return stats_; }
+  // Called after every logged row with the row's values (tests, progress display).
+  std::function<void(const std::vector<double>&)> on_row;
+
+ private:
+  std::vector<double> sample() const;
+  void log_row();
+
+  const model::Model& model_;
+  mbd::Multibody mbd_;
+  std::vector<std::string> columns_;
+  std::unique_ptr<post::CsvLog> log_;
+  std::vector<SignalStats> stats_;
+  long next_log_step_ = 0;
+  long log_every_steps_ = 1;
+};
+
+}  // namespace tilth::couple

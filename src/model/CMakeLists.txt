@@ -1,0 +1,2 @@
+add_library(tilth_model urdf_loader.cpp mesh_loader.cpp kinematics.cpp compile.cpp)
+target_link_libraries(tilth_model PUBLIC tilth_core tilth_scene PRIVATE urdfdom::urdfdom_model assimp::assimp tilth_warnings)

@@ -1,0 +1,147 @@
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "model/model.h"
+
+namespace tilth::model {
+
+long Model::mbd_steps() const {
+  return static_cast<long>(std::ceil(scene.time.end / scene.time.mbd_dt - 1e-9));
+}
+
+namespace {
+
+int joint_or_fail(const Machine& m, const std::string& name, const SourceLocation& where) {
+  int j = m.find_joint(name);
+  if (j < 0) {
+    std::string names;
+    for (const Joint& jt : m.joints)
+      if (jt.moves()) names += (names.empty() ? "" : ", ") + jt.name;
+    throw InputError(where, fmt::format("joint '{}' does not exist in '{}' (movable joints: {})",
+                                        name, m.urdf, names));
+  }
+  if (!m.joints[j].moves())
+    throw InputError(where,
+                     fmt::format("joint '{}' is fixed: it cannot be driven or sprung", name));
+  return j;
+}
+
+int link_or_fail(const Machine& m, const std::string& name, const SourceLocation& where) {
+  int l = m.find_link(name);
+  if (l < 0) throw InputError(where, fmt::format("link '{}' does not exist in '{}'", name, m.urdf));
+  return l;
+}
+
+// Angular joints take angular quantities, prismatic joints linear ones.
+void check_kind(const Joint& j, const Quantity& q, Dimension angular, Dimension linear,
+                const char* what, const SourceLocation& where) {
+  Dimension want = j.is_angular() ? angular : linear;
+  if (!(q.dimension == want))
+    throw InputError(where,
+                     fmt::format("joint '{}' is {}: its {} must be in {}", j.name,
+                                 j.is_angular() ? "revolute" : "prismatic", what, want.str()));
+}
+
+Iso3 pose_from(const Vec3& xyz, const Vec3& rpy) {
+  Iso3 t = Iso3::Identity();
+  t.translation() = xyz;
+  // URDF convention: fixed-axis roll, pitch, yaw, i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
+  t.linear() =
+      (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+       Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+          .toRotationMatrix();
+  return t;
+}
+
+}  // namespace
+
+Model compile(const scene::SceneSpec& s) {
+  Model m;
+  m.scene = s;
+  m.machine = load_urdf(s.machine.urdf);
+  const Machine& mc = m.machine;
+
+  std::vector<bool> driven(mc.joints.size(), false);
+  for (const scene::DriveSpec& d : s.machine.drives) {
+    Drive drive;
+    drive.name = d.name;
+    drive.joint = joint_or_fail(mc, d.joint, d.joint_where);
+    const Joint& j = mc.joints[drive.joint];
+    if (driven[drive.joint])
+      throw InputError(d.joint_where, fmt::format("joint '{}' already has a drive", j.name));
+    driven[drive.joint] = true;
+    check_kind(j, d.speed, dim::kAngularVelocity, dim::kVelocity, "drive speed", d.speed_where);
+    drive.speed = d.speed.value;
+    if (d.max_effort) {
+      check_kind(j, *d.max_effort, dim::kTorque, dim::kForce,
+                 "drive limit (max_torque or max_force)", d.effort_where);
+      drive.max_effort = d.max_effort->value;
+    } else {
+      // No limit given: effectively unlimited, so the speed is held whatever it takes.
+      drive.max_effort = 1e9;
+    }
+    m.drives.push_back(drive);
+  }
+
+  for (int ji = 0; ji < static_cast<int>(mc.joints.size()); ++ji)
+    if (mc.joints[ji].moves() && mc.joints[ji].damping > 0.0)
+      m.passive.push_back({ji, 0.0, mc.joints[ji].damping, 0.0});
+  for (const scene::JointSpec& js : s.machine.joints) {
+    int ji = joint_or_fail(mc, js.joint, js.where);
+    const Joint& j = mc.joints[ji];
+    PassiveJoint* p = nullptr;
+    for (PassiveJoint& existing : m.passive)
+      if (existing.joint == ji) p = &existing;
+    if (!p) p = &m.passive.emplace_back(PassiveJoint{ji, 0.0, 0.0, 0.0});
+    if (js.stiffness) {
+      check_kind(j, *js.stiffness, dim::kAngularStiffness, dim::kLinearStiffness, "stiffness",
+                 js.where);
+      p->stiffness = js.stiffness->value;
+    }
+    if (js.damping) {
+      check_kind(j, *js.damping, dim::kAngularDamping, dim::kLinearDamping, "damping", js.where);
+      p->damping = js.damping->value;
+    }
+    if (js.rest) {
+      check_kind(j, *js.rest, dim::kAngle, dim::kLength, "rest position", js.where);
+      p->rest = js.rest->value;
+    }
+    if (driven[ji] && (p->stiffness > 0.0 || p->damping > 0.0))
+      throw InputError(js.where, fmt::format("joint '{}' is driven: a spring or damper on it would "
+                                             "only load the motor; remove one of the two",
+                                             j.name));
+  }
+
+  for (const scene::LoopSpec& ls : s.machine.loops) {
+    Loop loop;
+    loop.name = ls.name;
+    loop.a = {link_or_fail(mc, ls.link_a, ls.link_a_where), ls.point_a};
+    loop.b = {link_or_fail(mc, ls.link_b, ls.link_b_where), ls.point_b};
+    m.loops.push_back(loop);
+  }
+
+  m.root_start = pose_from(s.machine.position, s.machine.rpy);
+  m.q0.assign(mc.joints.size(), 0.0);
+  std::vector<std::pair<LinkPoint, LinkPoint>> pairs;
+  for (const Loop& l : m.loops) pairs.emplace_back(l.a, l.b);
+  std::vector<Iso3> pose = link_poses(mc, m.root_start, m.q0);
+  for (std::size_t i = 0; i < m.loops.size(); ++i) {
+    const Loop& l = m.loops[i];
+    double gap = (pose[l.a.link] * l.a.point - pose[l.b.link] * l.b.point).norm();
+    m.loop_gap0_max = std::max(m.loop_gap0_max, gap);
+    // Why 1 mm: a loop open at the start is pulled shut by the solver in one violent step.
+    if (gap > 1e-3)
+      throw InputError(
+          s.machine.loops[i].where,
+          fmt::format("loop '{}' is open by {:.2f} mm in the URDF's zero configuration: "
+                      "its two points must coincide at the start",
+                      l.name, gap * 1e3));
+  }
+  std::vector<double> known_qdot(mc.joints.size(), 0.0);
+  for (const Drive& d : m.drives) known_qdot[d.joint] = d.speed;
+  m.qdot0 = loop_consistent_velocities(mc, m.q0, pairs, driven, known_qdot);
+  return m;
+}
+
+}  // namespace tilth::model

@@ -1,0 +1,52 @@
+// Model: the scene compiled against its machine: indices instead of names, SI values
+// checked against joint types. Built once, never changed during a run (DESIGN.md).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/kinematics.h"
+#include "model/machine.h"
+#include "scene/spec.h"
+
+namespace tilth::model {
+
+struct Drive {
+  std::string name;
+  int joint = -1;           // index into Machine::joints
+  double speed = 0.0;       // rad/s or m/s
+  double max_effort = 0.0;  // N*m or N
+};
+
+struct PassiveJoint {
+  int joint = -1;
+  double stiffness = 0.0;  // N*m/rad or N/m
+  double damping = 0.0;    // N*m*s/rad or N*s/m (URDF damping unless the scene sets it)
+  double rest = 0.0;       // rad or m
+};
+
+struct Loop {
+  std::string name;
+  LinkPoint a, b;
+};
+
+struct Model {
+  scene::SceneSpec scene;
+  Machine machine;
+  std::vector<Drive> drives;
+  std::vector<PassiveJoint> passive;
+  std::vector<Loop> loops;
+  Iso3 root_start = Iso3::Identity();  // world pose of the root link at t = 0
+  std::vector<double> q0;              // joint positions at t = 0 (URDF zero)
+  std::vector<double> qdot0;           // joint velocities at t = 0, loop-consistent
+  double loop_gap0_max = 0.0;          // m, largest loop gap at t = 0
+
+  long mbd_steps() const;  // steps to reach scene.time.end
+};
+
+// Checks every name and unit the scene gives against the machine and builds the Model;
+// throws InputError pointing into the scene (or URDF).
+Model compile(const scene::SceneSpec& scene);
+
+}  // namespace tilth::model

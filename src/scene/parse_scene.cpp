@@ -1,0 +1,158 @@
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "scene/reader.h"
+#include "scene/spec.h"
+
+namespace tilth::scene {
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+TimeSpec read_time(Reader r) {
+  TimeSpec t;
+  t.end = r.quantity("end", dim::kTime, Range::positive());
+  t.mbd_dt = r.quantity_or("mbd_dt", dim::kTime, t.mbd_dt, Range::between(1e-7, 0.05));
+  t.solver_iterations = r.integer_or("solver_iterations", t.solver_iterations, 1, 10000);
+  t.loop_erp = r.quantity_or("loop_erp", dim::kNone, t.loop_erp, Range::between(0.0, 1.0));
+  r.finish();
+  if (t.mbd_dt > t.end) r.fail("mbd_dt", "is longer than the simulated time end");
+  return t;
+}
+
+DriveSpec read_drive(const std::string& name, Reader r) {
+  DriveSpec d;
+  d.name = name;
+  d.joint = r.string_or("joint", name);
+  d.joint_where = r.has("joint") ? r.where("joint") : r.where();
+  d.speed = r.quantity_of("speed", {dim::kAngularVelocity, dim::kVelocity});
+  d.speed_where = r.where("speed");
+  if (r.has("max_torque") && r.has("max_force"))
+    r.fail("max_force", "give max_torque (revolute) or max_force (prismatic), not both");
+  if (r.has("max_torque")) {
+    d.max_effort =
+        Quantity{r.quantity("max_torque", dim::kTorque, Range::positive()), dim::kTorque};
+    d.effort_where = r.where("max_torque");
+  } else if (r.has("max_force")) {
+    d.max_effort = Quantity{r.quantity("max_force", dim::kForce, Range::positive()), dim::kForce};
+    d.effort_where = r.where("max_force");
+  }
+  r.finish();
+  return d;
+}
+
+JointSpec read_joint(const std::string& name, Reader r) {
+  JointSpec j;
+  j.joint = name;
+  j.where = r.where();
+  if (r.has("stiffness"))
+    j.stiffness = r.quantity_of("stiffness", {dim::kAngularStiffness, dim::kLinearStiffness});
+  if (r.has("damping"))
+    j.damping = r.quantity_of("damping", {dim::kAngularDamping, dim::kLinearDamping});
+  if (r.has("rest")) j.rest = r.quantity_of("rest", {dim::kAngle, dim::kLength});
+  for (const char* key : {"stiffness", "damping"})
+    if (r.has(key) && r.quantity_of(key, {dim::kAngularStiffness, dim::kLinearStiffness,
+                                          dim::kAngularDamping, dim::kLinearDamping})
+                              .value < 0.0)
+      r.fail(key, "must not be negative");
+  r.finish();
+  return j;
+}
+
+LoopSpec read_loop(const std::string& name, Reader r) {
+  LoopSpec l;
+  l.name = name;
+  l.where = r.where();
+  l.link_a = r.string("link_a");
+  l.link_a_where = r.where("link_a");
+  l.point_a = r.vec3("point_a", dim::kLength);
+  l.link_b = r.string("link_b");
+  l.link_b_where = r.where("link_b");
+  l.point_b = r.vec3("point_b", dim::kLength);
+  r.finish();
+  if (l.link_a == l.link_b) r.fail("link_b", "a loop joins two different links");
+  return l;
+}
+
+HitchSpec read_hitch(Reader r) {
+  HitchSpec h;
+  h.speed = r.quantity_or("speed", dim::kVelocity, 0.0);
+  h.direction = r.vec3_or("direction", dim::kNone, Vec3::UnitX());
+  if (std::abs(h.direction.z()) > 1e-12 || h.direction.norm() < 1e-12)
+    r.fail("direction", "travel direction must be horizontal and non-zero, e.g. [1, 0, 0]");
+  h.direction.normalize();
+  std::string mode = r.choice("vertical", {"held", "float"}, "held");
+  h.vertical = mode == "held" ? VerticalMode::kHeld : VerticalMode::kFloat;
+  if (h.vertical == VerticalMode::kHeld) {
+    if (r.has("down_force")) r.fail("down_force", "only used with 'vertical: float'");
+    if (r.has("height")) h.height = r.quantity("height", dim::kLength);
+  } else {
+    if (r.has("height")) r.fail("height", "only used with 'vertical: held'");
+    h.down_force = r.quantity("down_force", dim::kForce, Range::non_negative());
+  }
+  h.max_draft = r.quantity_or("max_draft", dim::kForce, h.max_draft, Range::positive());
+  h.max_vertical = r.quantity_or("max_vertical", dim::kForce, h.max_vertical, Range::positive());
+  r.finish();
+  return h;
+}
+
+MachineSpec read_machine(Reader r) {
+  MachineSpec m;
+  m.urdf = r.existing_file("urdf");
+  m.urdf_where = r.where("urdf");
+  m.position = r.vec3_or("position", dim::kLength, Vec3::Zero());
+  m.rpy = r.vec3_or("rpy", dim::kAngle, Vec3::Zero());
+  for (auto& [name, dr] : r.named_maps("drives")) m.drives.push_back(read_drive(name, dr));
+  for (auto& [name, jr] : r.named_maps("joints")) m.joints.push_back(read_joint(name, jr));
+  for (auto& [name, lr] : r.named_maps("loops")) m.loops.push_back(read_loop(name, lr));
+  m.hitch = read_hitch(r.map("hitch", false));
+  r.finish();
+  return m;
+}
+
+GroundSpec read_ground(Reader r) {
+  GroundSpec g;
+  g.height = r.quantity_or("height", dim::kLength, g.height);
+  g.friction = r.quantity_or("friction", dim::kNone, g.friction, Range::between(0.0, 10.0));
+  g.restitution = r.quantity_or("restitution", dim::kNone, g.restitution, Range::between(0.0, 1.0));
+  r.finish();
+  return g;
+}
+
+}  // namespace
+
+SceneSpec parse_scene(const Document& doc) {
+  Reader root(doc);
+  SceneSpec s;
+  s.file = doc.file();
+  s.params = doc.params();
+  s.settings = YAML::Clone(doc.root());
+  int version = root.integer_or("tilth", kFormatVersion, 1, 1000);
+  if (version != kFormatVersion)
+    root.fail("tilth", fmt::format("scene format {} is not supported (this tilth reads {})",
+                                   version, kFormatVersion));
+  s.name = root.string_or("name", std::filesystem::path(doc.file()).stem().string());
+  root.map("params", false);  // read by the Document
+  s.gravity = root.vec3_or("gravity", dim::kAcceleration, s.gravity);
+  s.time = read_time(root.map("time"));
+  s.machine = read_machine(root.map("machine"));
+  if (auto g = root.optional_map("ground")) s.ground = read_ground(*g);
+  Reader out = root.map("output", false);
+  s.output.log_every =
+      out.quantity_or("log_every", dim::kTime, s.output.log_every, Range::positive());
+  out.finish();
+  root.finish();
+  if (s.output.log_every < s.time.mbd_dt)
+    throw InputError(out.where("log_every"),
+                     fmt::format("output.log_every ({:g} s) is shorter than time.mbd_dt ({:g} s)",
+                                 s.output.log_every, s.time.mbd_dt));
+  return s;
+}
+
+SceneSpec load_scene(const std::string& path, const std::vector<Override>& overrides) {
+  return parse_scene(Document::load(path, overrides));
+}
+
+}  // namespace tilth::scene

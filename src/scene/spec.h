@@ -1,0 +1,105 @@
+// SceneSpec: what a scene file says, as plain structs in SI units, before any model is
+// built. Each entry keeps where it was written so later checks can point at it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/units.h"
+#include "core/vec.h"
+#include "scene/document.h"
+
+namespace tilth::scene {
+
+struct TimeSpec {
+  double end = 0.0;            // s, simulated time
+  double mbd_dt = 1e-3;        // s, Bullet step
+  int solver_iterations = 50;  // Bullet multibody constraint solver iterations
+  double loop_erp = 0.2;       // 1, loop-closure error reduction per step
+};
+
+// A joint held at a set speed by a motor with an effort limit.
+struct DriveSpec {
+  std::string name;
+  std::string joint;
+  SourceLocation joint_where;
+  Quantity speed;  // rad/s (revolute) or m/s (prismatic), checked against the joint
+  SourceLocation speed_where;
+  std::optional<Quantity> max_effort;  // N*m (max_torque) or N (max_force)
+  SourceLocation effort_where;
+};
+
+// Passive behaviour of a joint: spring towards `rest` and viscous damping.
+struct JointSpec {
+  std::string joint;
+  SourceLocation where;
+  std::optional<Quantity> stiffness;  // N*m/rad or N/m
+  std::optional<Quantity> damping;    // N*m*s/rad or N*s/m
+  std::optional<Quantity> rest;       // rad or m
+};
+
+// A pin joint that closes a kinematic loop: point_a on link_a coincides with point_b on
+// link_b (points in the links' URDF frames).
+struct LoopSpec {
+  std::string name;
+  SourceLocation where;
+  std::string link_a, link_b;
+  SourceLocation link_a_where, link_b_where;
+  Vec3 point_a = Vec3::Zero();  // m
+  Vec3 point_b = Vec3::Zero();  // m
+};
+
+enum class VerticalMode { kHeld, kFloat };
+
+// The tractor: pulls the root link along `direction` at `speed`; vertically holds it at
+// `height` or lets it float under `down_force`.
+struct HitchSpec {
+  double speed = 0.0;              // m/s
+  Vec3 direction = Vec3::UnitX();  // unit, horizontal
+  VerticalMode vertical = VerticalMode::kHeld;
+  std::optional<double> height;  // m, of the root link origin (held); default: its start
+  double down_force = 0.0;       // N (float)
+  double max_draft = 1e6;        // N, the tractor's pulling limit
+  double max_vertical = 1e6;     // N, the hitch's holding limit (held)
+};
+
+struct MachineSpec {
+  std::string urdf;  // resolved path
+  SourceLocation urdf_where;
+  Vec3 position = Vec3::Zero();  // m, start position of the root link origin
+  Vec3 rpy = Vec3::Zero();       // rad, start orientation of the root link
+  std::vector<DriveSpec> drives;
+  std::vector<JointSpec> joints;
+  std::vector<LoopSpec> loops;
+  HitchSpec hitch;
+};
+
+struct GroundSpec {
+  double height = 0.0;       // m
+  double friction = 0.8;     // 1, Coulomb coefficient against machine parts
+  double restitution = 0.0;  // 1
+};
+
+struct OutputSpec {
+  double log_every = 0.01;  // s
+};
+
+struct SceneSpec {
+  std::string file;
+  std::string name;
+  std::vector<Param> params;
+  YAML::Node settings;  // the whole tree after overrides, for summary.json
+  Vec3 gravity{0.0, 0.0, -9.81};
+  TimeSpec time;
+  MachineSpec machine;
+  std::optional<GroundSpec> ground;
+  OutputSpec output;
+};
+
+// Reads and validates a scene; throws InputError (file:line:col) on the first problem.
+SceneSpec parse_scene(const Document& doc);
+SceneSpec load_scene(const std::string& path, const std::vector<Override>& overrides = {});
+
+}  // namespace tilth::scene

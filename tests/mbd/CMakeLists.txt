@@ -1,0 +1,2 @@
+tilth_add_test(mbd_primitives_test primitives_test.cpp)
+target_link_libraries(mbd_primitives_test PRIVATE tilth_couple tilth_test_support)

@@ -1,0 +1,35 @@
+#include "support/scene_fixture.h"
+
+#include <fstream>
+#include <random>
+
+#include "scene/spec.h"
+
+namespace tilth::testing {
+
+TempDir::TempDir() {
+  std::random_device rd;
+  path_ = std::filesystem::temp_directory_path() /
+          ("tilth_test_" + std::to_string(rd()) + std::to_string(rd()));
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+std::string TempDir::write(const std::string& name, const std::string& text) const {
+  std::filesystem::path p = path_ / name;
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string source_dir() { return TILTH_SOURCE_DIR; }
+
+model::Model compile_scene(const std::string& path, const std::vector<scene::Override>& overrides) {
+  return model::compile(scene::load_scene(path, overrides));
+}
+
+}  // namespace tilth::testing

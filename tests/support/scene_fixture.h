@@ -1,0 +1,31 @@
+// Test support: write scenes and URDFs to a fresh temporary folder and compile them, so a
+// test states its whole set-up inline.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "model/model.h"
+
+namespace tilth::testing {
+
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::filesystem::path& path() const { return path_; }
+  // Writes `text` to `name` inside the folder; returns the full path.
+  std::string write(const std::string& name, const std::string& text) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+// The repository root (for models/, meshes/, scenes/).
+std::string source_dir();
+
+// Parses and compiles a scene file.
+model::Model compile_scene(const std::string& path,
+                           const std::vector<scene::Override>& overrides = {});
+
+}  // namespace tilth::testing
