@@ -45,16 +45,16 @@ endif()
 
 set(TILTH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
-# Mesh and model generators (parametric sources of the committed STL/URDF files).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/meshgen/CMakeLists.txt AND NOT meshgen IN_LIST TILTH_SKIP_MODULES)
-  add_subdirectory(tools/meshgen)
-endif()
 
 if(TILTH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+# Mesh and model generators (parametric sources of the committed STL/URDF files).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/meshgen/CMakeLists.txt AND NOT meshgen IN_LIST TILTH_SKIP_MODULES)
+  add_subdirectory(tools/meshgen)
 endif()
 if(TILTH_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -1,2 +1,4 @@
 tilth_add_test(mbd_primitives_test primitives_test.cpp)
 target_link_libraries(mbd_primitives_test PRIVATE tilth_couple tilth_test_support)
+tilth_add_test(mbd_fourbar_test fourbar_test.cpp)
+target_link_libraries(mbd_fourbar_test PRIVATE tilth_couple tilth_test_support)
