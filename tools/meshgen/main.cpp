@@ -1,0 +1,56 @@
+// tilth_meshgen: writes the committed M1 STL parts and URDF files from their parametric
+// source and prints the geometry report (docs/models/m1_tossing.md).
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+#include <string>
+
+#include "m1_model.h"
+
+int main(int argc, char** argv) {
+  namespace fs = std::filesystem;
+  using namespace tilth::meshgen;
+  std::string out;
+  bool report = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (arg == "--report") {
+      report = true;
+    } else {
+      std::cerr << "usage: tilth_meshgen --out REPO_ROOT [--report]\n"
+                   "  writes meshes/m1_tossing/*.stl and models/m1_tossing/*.urdf under "
+                   "REPO_ROOT;\n  --report prints the geometry figures.\n";
+      return arg == "--help" ? 0 : 2;
+    }
+  }
+  if (out.empty() && !report) {
+    std::cerr << "tilth_meshgen: give --out REPO_ROOT and/or --report (see --help)\n";
+    return 2;
+  }
+  try {
+    if (!out.empty()) {
+      for (const auto& [rel, bytes] : generate_all()) {
+        const fs::path path = fs::path(out) / rel;
+        fs::create_directories(path.parent_path());
+        std::ofstream f(path, std::ios::binary);
+        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        if (!f) {
+          std::cerr << "tilth_meshgen: cannot write " << path << "\n";
+          return 2;
+        }
+      }
+    }
+    if (report) {
+      const double psi = solve_mount_angle(FourBar{}, -25.0 * std::numbers::pi / 180, 0.0);
+      std::cout << report_text(build_unit(psi), "m1_unit (reference)") << "\n"
+                << report_text(build_unit(0.0), "m1_unit_ad_vertical (psi = 0)");
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tilth_meshgen: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,70 @@
+// Closed triangle meshes for the generated machine parts: convex prisms along y,
+// binary STL output, closedness checks and mass properties (divergence theorem).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+
+namespace tilth::meshgen {
+
+// A point in the x-z plane (the mechanism plane); y is the extrusion axis.
+struct Pt2 {
+  double x;
+  double z;
+};
+
+// A triangle soup made of closed shells; every shell is a closed, outward-oriented surface.
+struct TriMesh {
+  std::vector<Vec3> vertices;                 // any unit (mm in STL files), position (nv)
+  std::vector<std::array<int, 3>> triangles;  // vertex indices, counter-clockwise seen from outside
+  std::vector<int> shell_of_triangle;         // shell index of each triangle (nt)
+  int shells = 0;
+};
+
+// Mass properties of a solid of uniform density, about its centre of mass.
+struct MassProps {
+  double volume = 0.0;      // m^3 (or the mesh unit cubed)
+  double mass = 0.0;        // kg (volume * density)
+  Vec3 com = Vec3::Zero();  // centre of mass
+  Mat3 inertia =
+      Mat3::Zero();  // inertia tensor about com, link axes (entries -int(x y) off-diagonal)
+};
+
+// Adds the prism of a convex polygon (x, z; counter-clockwise with x right and z up)
+// extruded from y0 to y1 (y0 < y1) as one closed shell.
+void add_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y0, double y1);
+
+// Polygon helpers, all counter-clockwise (x right, z up).
+std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments);
+// Rectangle of half-widths hu (along u) and hn (along n = u rotated +90 deg) about a centre.
+std::vector<Pt2> oriented_rect(Pt2 centre, Pt2 u, double hu, double hn);
+// Convex "stadium": two half-discs of radius r at p (start) and q (end) joined by tangents;
+// square_end replaces the half-disc at q by a square end.
+std::vector<Pt2> stadium(Pt2 p, Pt2 q, double r, int segments_per_half, bool square_end);
+
+// Mass properties by Eberly, "Polyhedral Mass Properties (Revisited)" (2002), which
+// integrates 1, x, y, z, x^2, ..., zx over the solid with the divergence theorem;
+// vertices are multiplied by `scale` first (e.g. 0.001 for mm -> m).
+MassProps mass_properties(const TriMesh& mesh, double density, double scale);
+
+// True when every shell is closed and consistently oriented: after merging identical
+// vertices, each directed edge appears exactly once and its reverse exactly once.
+bool shells_closed(const TriMesh& mesh, std::string* why);
+
+// Weaker check for a read-back STL (shells unknown): after merging identical vertices,
+// every edge is used as often in one direction as in the other (a closed 2-cycle, which
+// is what the divergence theorem needs).
+bool edges_balanced(const TriMesh& mesh, std::string* why);
+
+// Binary STL (little-endian, float32 vertices in the mesh unit, facet normals from the
+// vertex order, fixed 80-byte header) as a byte string.
+std::string stl_bytes(const TriMesh& mesh, const std::string& header);
+
+// Reads back a binary STL (for tests): one shell per file, vertices as written.
+TriMesh read_stl(const std::string& bytes);
+
+}  // namespace tilth::meshgen

@@ -1,0 +1,27 @@
+# Tests of the mesh generator: mass properties against closed forms, the URDF's zero pose
+# and kinematics, determinism, and that the committed files equal a fresh generation.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# Why a fallback: the top level adds tools/meshgen before it defines tilth_add_test.
+function(meshgen_add_test name)
+  if(COMMAND tilth_add_test)
+    tilth_add_test(${name} ${ARGN})
+  else()
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE GTest::gtest_main tilth_warnings)
+    target_compile_definitions(${name} PRIVATE TILTH_SOURCE_DIR="${TILTH_SOURCE_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+meshgen_add_test(meshgen_mesh_test mesh_test.cpp)
+target_link_libraries(meshgen_mesh_test PRIVATE tilth_meshgen_lib)
+
+meshgen_add_test(meshgen_model_test model_test.cpp)
+target_link_libraries(meshgen_model_test PRIVATE tilth_meshgen_lib urdfdom::urdfdom_model)
+
+# The committed meshes/ and models/ files must be exactly what the generator writes now.
+add_test(NAME meshgen_committed_files_match
+  COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:tilth_meshgen> -DREPO=${TILTH_SOURCE_DIR}
+          -DTMP=${CMAKE_CURRENT_BINARY_DIR}/regenerated
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_committed.cmake)
