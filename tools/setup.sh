@@ -10,7 +10,7 @@ packages=(
   liburdfdom-dev liburdfdom-headers-dev
   libosmesa6-dev libpng-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev
 )
 # Extra packages a caller asks for (the benchmark adds liggghts).
 packages+=("$@")
