@@ -33,7 +33,8 @@ constexpr int kCarriage = 0;
 constexpr int kRootLink = 1;
 // Why: the carriage only transmits the draft; a light carriage keeps its own inertia out
 // of the logged draft (it moves at constant speed, so it adds nothing in steady state).
-constexpr double kCarriageMass = 1.0;  // kg
+constexpr double kCarriageMass = 1.0;   // kg
+constexpr double kMaxJointSpeed = 1e4;  // rad/s or m/s
 constexpr int kGroundGroup = 1;
 constexpr int kMachineGroup = 2;
 
@@ -191,7 +192,7 @@ Multibody::Multibody(const model::Model& model) : impl_(std::make_unique<Impl>()
   mb.setLinearDamping(0.0);  // Bullet damps 0.04 by default (STACK.md)
   mb.setAngularDamping(0.0);
   mb.setUseGyroTerm(true);
-  mb.setMaxCoordinateVelocity(1e4);  // default 100 rad/s would clip 2000 r/min rotors
+  mb.setMaxCoordinateVelocity(kMaxJointSpeed);  // default 100 rad/s would clip 2000 r/min rotors
   mb.setMaxAppliedImpulse(1e9);
   mb.setHasSelfCollision(false);
 
@@ -359,6 +360,18 @@ void Multibody::step() {
                                        "drive, or a drive limit far beyond the parts' inertia",
                                        name));
     }
+  }
+  for (std::size_t u = 0; u < I.joint_link.size(); ++u) {
+    if (!model_.machine.joints[u].moves()) continue;
+    double v = std::abs(mb.getJointVel(I.joint_link[u]));
+    // Why: Bullet clamps joint speeds at its maximum, so a blow-up saturates there
+    // instead of turning into NaN; half of it is beyond any machine's rotor.
+    if (v > 0.5 * kMaxJointSpeed)
+      throw NumericalError(
+          time_, fmt::format("joint '{}' moves at {:.3g} (rad/s or m/s), beyond any drive: the "
+                             "machine has blown up. Likely causes: time.mbd_dt too long for a "
+                             "spring or contact, or an unbalanced load",
+                             model_.machine.joints[u].name, v));
   }
   for (std::size_t i = 0; i < model_.loops.size(); ++i) {
     double gap = loop_gap(static_cast<int>(i));

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -52,6 +53,62 @@ Iso3 pose_from(const Vec3& xyz, const Vec3& rpy) {
        Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
           .toRotationMatrix();
   return t;
+}
+
+// The smallest inertia a joint can see: its child subtree turning (or sliding) alone about
+// the joint's axis at the start pose. It gives the highest natural frequency of a spring on
+// that joint, so checking it is conservative.
+double subtree_inertia(const Machine& mc, int joint) {
+  const Joint& j = mc.joints[joint];
+  std::vector<Iso3> pose =
+      link_poses(mc, Iso3::Identity(), std::vector<double>(mc.joints.size(), 0.0));
+  Vec3 axis = pose[j.child].linear() * j.axis;
+  Vec3 point = pose[j.child].translation();
+  std::vector<bool> in_subtree(mc.links.size(), false);
+  in_subtree[j.child] = true;
+  for (int ji : mc.joint_order)
+    if (in_subtree[mc.joints[ji].parent]) in_subtree[mc.joints[ji].child] = true;
+  double inertia = 0.0;
+  for (std::size_t l = 0; l < mc.links.size(); ++l) {
+    if (!in_subtree[l]) continue;
+    const Link& link = mc.links[l];
+    if (!j.is_angular()) {
+      inertia += link.mass;
+      continue;
+    }
+    Mat3 r = pose[l].linear();
+    Vec3 com = pose[l] * link.com;
+    Vec3 arm = (com - point) - axis * axis.dot(com - point);
+    inertia += axis.dot(r * link.inertia * r.transpose() * axis) + link.mass * arm.squaredNorm();
+  }
+  return inertia;
+}
+
+// Springs and dampers act explicitly on Bullet's semi-implicit Euler step: stable only for
+// omega_n dt < 2 and c dt / I < 2 (the step's own limits); refuse at half of those.
+void check_passive_stability(const Model& m, const PassiveJoint& p, const scene::SceneSpec& s) {
+  const Joint& j = m.machine.joints[p.joint];
+  SourceLocation where = j.where;
+  for (const scene::JointSpec& js : s.machine.joints)
+    if (js.joint == j.name) where = js.where;
+  const double dt = s.time.mbd_dt;
+  const double inertia = subtree_inertia(m.machine, p.joint);
+  const double omega_dt = std::sqrt(p.stiffness / inertia) * dt;
+  if (omega_dt > 1.0)
+    throw InputError(
+        where,
+        fmt::format("joint '{}': stiffness {:g} on an inertia of {:g} has a natural period of "
+                    "{:.3g} s; time.mbd_dt = {:g} s is too long for it (omega dt = {:.2f}, "
+                    "stable below 1): use mbd_dt <= {:.3g} s or a softer spring",
+                    j.name, p.stiffness, inertia, 2 * std::numbers::pi * dt / omega_dt, dt,
+                    omega_dt, dt / omega_dt * 0.2));
+  const double damping_dt = p.damping * dt / inertia;
+  if (damping_dt > 1.0)
+    throw InputError(
+        where, fmt::format(
+                   "joint '{}': damping {:g} on an inertia of {:g} decays in {:.3g} s, "
+                   "shorter than time.mbd_dt = {:g} s: use mbd_dt <= {:.3g} s or less damping",
+                   j.name, p.damping, inertia, inertia / p.damping, dt, 0.2 * inertia / p.damping));
 }
 
 }  // namespace
@@ -112,6 +169,8 @@ Model compile(const scene::SceneSpec& s) {
                                              "only load the motor; remove one of the two",
                                              j.name));
   }
+
+  for (std::size_t i = 0; i < m.passive.size(); ++i) check_passive_stability(m, m.passive[i], s);
 
   for (const scene::LoopSpec& ls : s.machine.loops) {
     Loop loop;
