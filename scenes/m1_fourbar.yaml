@@ -36,3 +36,8 @@ machine:
 
 output:
   log_every: 5 ms
+  frames:
+    every: 0.5 s
+    width: 1280
+    height: 720
+    camera: iso

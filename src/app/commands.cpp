@@ -113,7 +113,7 @@ int run_command(const RunOptions& opt) {
 
   Summary summary(m, (out / "summary.json").string());
   summary.write("running");
-  couple::Simulation sim(m, (out / "log.csv").string());
+  couple::Simulation sim(m, out.string());
   Progress progress(m.scene.time.end, isatty(STDERR_FILENO) != 0);
   sim.on_row = [&](const std::vector<double>& row) { progress.update(row[0]); };
   auto t0 = std::chrono::steady_clock::now();
@@ -131,8 +131,11 @@ int run_command(const RunOptions& opt) {
   summary.set_run(sim,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   summary.write("complete");
-  fmt::print("tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json)\n",
-             kVersion, m.scene.name, sim.time(), sim.steps(), out.string());
+  std::string frames =
+      sim.frames_written() ? fmt::format(", frames/ with {} images", sim.frames_written()) : "";
+  fmt::print(
+      "tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json{})\n",
+      kVersion, m.scene.name, sim.time(), sim.steps(), out.string(), frames);
   return kExitOk;
 }
 

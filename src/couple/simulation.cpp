@@ -18,7 +18,7 @@ double SignalStats::rms() const {
   return count ? std::sqrt(sum_sq / static_cast<double>(count)) : 0.0;
 }
 
-Simulation::Simulation(const model::Model& model, const std::string& log_path)
+Simulation::Simulation(const model::Model& model, const std::string& out_dir)
     : model_(model), mbd_(model) {
   const model::Machine& mc = model.machine;
   columns_.push_back("t");
@@ -34,11 +34,27 @@ Simulation::Simulation(const model::Model& model, const std::string& log_path)
        {"hitch.position", "hitch.speed", "hitch.height", "hitch.draft", "hitch.vertical"})
     columns_.emplace_back(c);
   for (const model::Loop& l : model.loops) columns_.push_back("loop." + l.name + ".gap");
-  if (!log_path.empty()) log_ = std::make_unique<post::CsvLog>(log_path, columns_);
+  if (!out_dir.empty()) log_ = std::make_unique<post::CsvLog>(out_dir + "/log.csv", columns_);
   stats_.resize(columns_.size());
   // Why round: log_every is a multiple of mbd_dt in practice; rounding avoids drift.
   log_every_steps_ =
       std::max(1L, std::lround(model.scene.output.log_every / model.scene.time.mbd_dt));
+  if (!out_dir.empty() && model.scene.output.frames) {
+    const scene::FramesSpec& fs = *model.scene.output.frames;
+    frames_ = std::make_unique<FrameProbe>(model, fs, out_dir + "/frames");
+    frame_every_steps_ = std::max(1L, std::lround(fs.every / model.scene.time.mbd_dt));
+  }
+}
+
+void Simulation::probes() {
+  if (mbd_.steps() >= next_log_step_) {
+    log_row();
+    next_log_step_ += log_every_steps_;
+  }
+  if (frames_ && mbd_.steps() >= next_frame_step_) {
+    frames_->write(mbd_, mbd_.steps() / frame_every_steps_);
+    next_frame_step_ += frame_every_steps_;
+  }
 }
 
 std::vector<double> Simulation::sample() const {
@@ -75,16 +91,10 @@ void Simulation::log_row() {
 void Simulation::advance(double until) {
   const double dt = model_.scene.time.mbd_dt;
   // The row at t = 0 shows the start state (efforts are zero before any step).
-  if (mbd_.steps() == 0 && next_log_step_ == 0) {
-    log_row();
-    next_log_step_ = log_every_steps_;
-  }
+  if (mbd_.steps() == 0 && next_log_step_ == 0) probes();
   while (mbd_.time() + 0.5 * dt < until) {
     mbd_.step();
-    if (mbd_.steps() >= next_log_step_) {
-      log_row();
-      next_log_step_ += log_every_steps_;
-    }
+    probes();
   }
 }
 

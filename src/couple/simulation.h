@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "couple/frame_probe.h"
 #include "mbd/multibody.h"
 #include "model/model.h"
 #include "post/csv_log.h"
@@ -25,8 +26,9 @@ struct SignalStats {
 
 class Simulation {
  public:
-  // `log_path` empty: no CSV (tests).
-  Simulation(const model::Model& model, const std::string& log_path);
+  // `out_dir` empty: no files at all (tests); else log.csv and, when the scene asks for
+  // them, frames/ inside it.
+  Simulation(const model::Model& model, const std::string& out_dir);
 
   // Steps until the simulated time reaches `until` (s). Throws NumericalError.
   void advance(double until);
@@ -38,20 +40,25 @@ class Simulation {
   const std::vector<std::string>& columns() const { return columns_; }
   // Statistics per logged column (same order as columns()), over the logged rows.
   const std::vector<SignalStats>& stats() const { return stats_; }
+  int frames_written() const { return frames_ ? frames_->written() : 0; }
   // Called after every logged row with the row's values (tests, progress display).
   std::function<void(const std::vector<double>&)> on_row;
 
  private:
   std::vector<double> sample() const;
   void log_row();
+  void probes();
 
   const model::Model& model_;
   mbd::Multibody mbd_;
   std::vector<std::string> columns_;
   std::unique_ptr<post::CsvLog> log_;
   std::vector<SignalStats> stats_;
+  std::unique_ptr<FrameProbe> frames_;
   long next_log_step_ = 0;
   long log_every_steps_ = 1;
+  long next_frame_step_ = 0;
+  long frame_every_steps_ = 0;
 };
 
 }  // namespace tilth::couple

@@ -52,11 +52,8 @@ JointSpec read_joint(const std::string& name, Reader r) {
   if (r.has("damping"))
     j.damping = r.quantity_of("damping", {dim::kAngularDamping, dim::kLinearDamping});
   if (r.has("rest")) j.rest = r.quantity_of("rest", {dim::kAngle, dim::kLength});
-  for (const char* key : {"stiffness", "damping"})
-    if (r.has(key) && r.quantity_of(key, {dim::kAngularStiffness, dim::kLinearStiffness,
-                                          dim::kAngularDamping, dim::kLinearDamping})
-                              .value < 0.0)
-      r.fail(key, "must not be negative");
+  if (j.stiffness && j.stiffness->value < 0.0) r.fail("stiffness", "must not be negative");
+  if (j.damping && j.damping->value < 0.0) r.fail("damping", "must not be negative");
   r.finish();
   return j;
 }
@@ -121,6 +118,36 @@ GroundSpec read_ground(Reader r) {
   return g;
 }
 
+FramesSpec read_frames(Reader r) {
+  FramesSpec f;
+  f.every = r.quantity_or("every", dim::kTime, f.every, Range::positive());
+  f.width = r.integer_or("width", f.width, 16, 8192);
+  f.height = r.integer_or("height", f.height, 16, 8192);
+  if (r.has("camera") && r.has("eye"))
+    r.fail("eye", "give a camera preset or eye/target, not both");
+  if (r.has("eye")) {
+    f.camera = "explicit";
+    f.eye = r.vec3("eye", dim::kLength);
+    f.target = r.vec3("target", dim::kLength);
+    f.up = r.vec3_or("up", dim::kNone, f.up);
+    if ((f.eye - f.target).norm() < 1e-9) r.fail("target", "must differ from eye");
+  } else {
+    f.camera = r.choice("camera", {"side", "top", "iso", "follow"}, f.camera);
+  }
+  f.fov = r.quantity_or("fov", dim::kAngle, f.fov, Range::between(0.01, 3.0));
+  f.color = r.choice("color", {"material", "kind", "layer", "liquid", "speed", "bond"}, f.color);
+  if (auto slab = r.optional_map("slab")) {
+    f.slab_normal = slab->vec3_or("normal", dim::kNone, f.slab_normal);
+    if (f.slab_normal.norm() < 1e-12) slab->fail("normal", "must be non-zero");
+    double lo = slab->quantity("from", dim::kLength), hi = slab->quantity("to", dim::kLength);
+    if (hi <= lo) slab->fail("to", "must be above 'from'");
+    f.slab = std::array<double, 2>{lo, hi};
+    slab->finish();
+  }
+  r.finish();
+  return f;
+}
+
 }  // namespace
 
 SceneSpec parse_scene(const Document& doc) {
@@ -142,6 +169,7 @@ SceneSpec parse_scene(const Document& doc) {
   Reader out = root.map("output", false);
   s.output.log_every =
       out.quantity_or("log_every", dim::kTime, s.output.log_every, Range::positive());
+  if (auto frames = out.optional_map("frames")) s.output.frames = read_frames(*frames);
   out.finish();
   root.finish();
   if (s.output.log_every < s.time.mbd_dt)

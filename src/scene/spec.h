@@ -2,6 +2,7 @@
 // built. Each entry keeps where it was written so later checks can point at it.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,8 +83,24 @@ struct GroundSpec {
   double restitution = 0.0;  // 1
 };
 
+// Still images during a run: DIR/frames/NNNNNN.png every `every` seconds.
+struct FramesSpec {
+  double every = 0.1;              // s
+  int width = 1280;                // px
+  int height = 720;                // px
+  std::string camera = "follow";   // side, top, iso, follow, or "explicit" (eye/target below)
+  Vec3 eye = Vec3::Zero();         // m (explicit camera)
+  Vec3 target = Vec3::Zero();      // m (explicit camera)
+  Vec3 up = Vec3::UnitZ();         // (explicit camera)
+  double fov = 0.6108652;          // rad, vertical field of view (35 deg)
+  std::string color = "material";  // particles: material, kind, layer, liquid, speed, bond
+  std::optional<std::array<double, 2>> slab;  // m, cut-away: particles with lo <= n.c <= hi
+  Vec3 slab_normal = Vec3::UnitY();
+};
+
 struct OutputSpec {
   double log_every = 0.01;  // s
+  std::optional<FramesSpec> frames;
 };
 
 struct SceneSpec {
