@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -73,9 +74,11 @@ int check_command(const RunOptions& opt) {
     fmt::print("  drive   {:<16} joint {} at {:g} {} (limit {:g} {})\n", d.name,
                mc.joints[d.joint].name, d.speed, mc.joints[d.joint].is_angular() ? "rad/s" : "m/s",
                d.max_effort, mc.joints[d.joint].is_angular() ? "N*m" : "N");
-  for (const model::Loop& l : m.loops)
+  for (std::size_t i = 0; i < m.loops.size(); ++i) {
+    const model::Loop& l = m.loops[i];
     fmt::print("  loop    {:<16} {} <-> {} (gap at start {:.3g} mm)\n", l.name,
-               mc.links[l.a.link].name, mc.links[l.b.link].name, m.loop_gap0_max * 1e3);
+               mc.links[l.a.link].name, mc.links[l.b.link].name, m.loop_gap0[i] * 1e3);
+  }
   const scene::HitchSpec& h = s.machine.hitch;
   fmt::print("hitch     {:g} m/s along [{:g} {:g} {:g}], vertical {}\n", h.speed, h.direction.x(),
              h.direction.y(), h.direction.z(),
@@ -113,13 +116,21 @@ int run_command(const RunOptions& opt) {
 
   Summary summary(m, (out / "summary.json").string());
   summary.write("running");
-  couple::Simulation sim(m, out.string());
+  std::unique_ptr<couple::Simulation> sim_ptr;
+  try {
+    sim_ptr = std::make_unique<couple::Simulation>(m, out.string());
+  } catch (const std::exception& e) {
+    // E.g. no OpenGL context for the frames: say so in the summary too.
+    summary.write("failed", e.what());
+    throw;
+  }
+  couple::Simulation& sim = *sim_ptr;
   Progress progress(m.scene.time.end, isatty(STDERR_FILENO) != 0);
   sim.on_row = [&](const std::vector<double>& row) { progress.update(row[0]); };
   auto t0 = std::chrono::steady_clock::now();
   try {
     sim.advance(m.scene.time.end);
-  } catch (const NumericalError& e) {
+  } catch (const std::exception& e) {
     progress.finish();
     summary.set_run(sim,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());

@@ -261,6 +261,11 @@ class Parser {
       std::size_t digits = pos_;
       while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) ++pos_;
       if (digits == pos_) fail("expected an integer exponent after '^'");
+      // Why a bound: no unit needs more, and it keeps pow() and the exponents sane.
+      if (pos_ - digits > 2) {
+        pos_ = digits;
+        fail("unit exponent too large (at most 99)");
+      }
       int n = std::stoi(std::string(s_.substr(digits, pos_ - digits)));
       if (negative) n = -n;
       a = {std::pow(a.value, n), a.dimension.pow(n)};

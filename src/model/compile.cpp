@@ -188,7 +188,7 @@ Model compile(const scene::SceneSpec& s) {
   for (std::size_t i = 0; i < m.loops.size(); ++i) {
     const Loop& l = m.loops[i];
     double gap = (pose[l.a.link] * l.a.point - pose[l.b.link] * l.b.point).norm();
-    m.loop_gap0_max = std::max(m.loop_gap0_max, gap);
+    m.loop_gap0.push_back(gap);
     // Why 1 mm: a loop open at the start is pulled shut by the solver in one violent step.
     if (gap > 1e-3)
       throw InputError(

@@ -40,7 +40,7 @@ struct Model {
   Iso3 root_start = Iso3::Identity();  // world pose of the root link at t = 0
   std::vector<double> q0;              // joint positions at t = 0 (URDF zero)
   std::vector<double> qdot0;           // joint velocities at t = 0, loop-consistent
-  double loop_gap0_max = 0.0;          // m, largest loop gap at t = 0
+  std::vector<double> loop_gap0;       // m, each loop's gap at t = 0
 
   long mbd_steps() const;  // steps to reach scene.time.end
 };

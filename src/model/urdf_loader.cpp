@@ -1,5 +1,6 @@
 // URDF -> Machine: links with inertia and geometry (meshes loaded through assimp), joints
 // with origin, axis and limits; refuses what Bullet cannot take or URDF cannot express.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -113,7 +114,9 @@ std::string resolve_mesh_path(const std::string& filename, const fs::path& urdf_
                        fmt::format("mesh '{}': package:// needs a package and a path", filename));
     std::string pkg = rest.substr(0, slash);
     std::string sub = rest.substr(slash + 1);
-    for (fs::path dir = fs::absolute(urdf_dir); !dir.empty(); dir = dir.parent_path()) {
+    for (fs::path dir =
+             fs::absolute(urdf_dir.empty() ? fs::path(".") : urdf_dir).lexically_normal();
+         !dir.empty(); dir = dir.parent_path()) {
       if (dir.filename() == pkg) return (dir / sub).lexically_normal().string();
       if (fs::is_directory(dir / pkg)) return (dir / pkg / sub).lexically_normal().string();
       if (dir == dir.parent_path()) break;
@@ -191,8 +194,13 @@ Machine load_urdf(const std::string& path) {
   // URDF cannot express loops; a second joint onto the same child would silently duplicate it.
   std::map<std::string, std::vector<std::string>> parents_of;
   for (const auto& [name, j] : model->joints_) parents_of[j->child_link_name].push_back(name);
-  for (const auto& [child, joints] : parents_of)
-    if (joints.size() > 1)
+  for (auto& [child, joints] : parents_of)
+    if (joints.size() > 1) {
+      // Point at the joint written later in the file: the one that tries to close the loop.
+      std::sort(joints.begin(), joints.end(), [&](const std::string& a, const std::string& b) {
+        SourceLocation la = text.find("joint", a), lb = text.find("joint", b);
+        return std::pair(la.line, la.column) < std::pair(lb.line, lb.column);
+      });
       throw InputError(
           text.find("joint", joints[1]),
           fmt::format("link '{}' is the child of two joints ('{}' and '{}'): URDF cannot "
@@ -200,6 +208,7 @@ Machine load_urdf(const std::string& path) {
                       "loop in the scene: machine.loops.NAME: {{link_a, point_a, link_b, "
                       "point_b}} (see docs/scene-format.md)",
                       child, joints[0], joints[1]));
+    }
 
   Machine m;
   m.urdf = path;

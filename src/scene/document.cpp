@@ -70,7 +70,23 @@ SourceLocation Document::where(const YAML::Node& node, const std::string& path) 
         (path.size() > p.size() && path.compare(0, p.size(), p) == 0 && path[p.size()] == '.'))
       return {it->second, 0, 0};
   }
-  return mark_location(file_, node.Mark());
+  // Sections that exist only because an override made them have no place in the file.
+  for (const auto& [p, origin] : created_paths_)
+    if (path == p ||
+        (path.size() > p.size() && path.compare(0, p.size(), p) == 0 && path[p.size()] == '.'))
+      return {origin, 0, 0};
+  SourceLocation at = mark_location(file_, node.Mark());
+  // A quoted scalar's mark is at its opening quote; point at the text itself.
+  if (node.IsScalar() && node.Tag() == "!" && at.column > 0) ++at.column;
+  return at;
+}
+
+std::string Document::key_name(const YAML::Node& key, const std::string& parent_path) const {
+  if (!key.IsScalar())
+    throw InputError(where(key, parent_path),
+                     fmt::format("{}: keys must be plain names, not lists or mappings",
+                                 parent_path.empty() ? "the scene" : parent_path));
+  return key.Scalar();
 }
 
 void Document::apply_override(const Override& o) {
@@ -106,11 +122,15 @@ void Document::apply_override(const Override& o) {
             {origin, 0, 0},
             fmt::format("'{}' is a list of {} items; '{}' is not an index into it",
                         path.substr(0, path.size() - part.size() - 1), node.size(), part));
-      node.reset(node[std::stoul(part)]);
+      YAML::Node item = node[std::stoul(part)];
+      if (!item.IsMap() && !item.IsSequence())
+        throw InputError({origin, 0, 0}, fmt::format("'{}' is a value, not a section", path));
+      node.reset(item);
     } else {
       if (node.IsNull() || !node[part]) {
         // Setting an optional value that the scene left out: create the mapping.
         node[part] = YAML::Node(YAML::NodeType::Map);
+        created_paths_[path] = origin;
       } else if (!node[part].IsMap() && !node[part].IsSequence()) {
         throw InputError({origin, 0, 0}, fmt::format("'{}' is a value, not a section", path));
       }
@@ -141,7 +161,7 @@ void Document::read_params() {
     return p->value;
   };
   for (auto it = params.begin(); it != params.end(); ++it) {
-    std::string name = it->first.as<std::string>();
+    std::string name = key_name(it->first, "params");
     std::string path = "params." + name;
     SourceLocation at = where(it->second, path);
     if (name.empty() ||

@@ -46,6 +46,8 @@ class Document {
   // Where `node` (found under the dotted `path`) came from: the file position, or the
   // command-line override that set it.
   SourceLocation where(const YAML::Node& node, const std::string& path) const;
+  // A mapping key as a name; a list or mapping used as a key is an error at its place.
+  std::string key_name(const YAML::Node& key, const std::string& parent_path) const;
 
  private:
   void apply_override(const Override& o);
@@ -56,6 +58,7 @@ class Document {
   YAML::Node root_;
   std::vector<Param> params_;
   std::map<std::string, std::string> overridden_paths_;  // dotted path -> "--set K=V"
+  std::map<std::string, std::string> created_paths_;     // sections an override created
   std::map<std::string, std::string> param_defaults_;    // name -> value the scene wrote
 };
 

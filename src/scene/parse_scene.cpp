@@ -19,6 +19,10 @@ TimeSpec read_time(Reader r) {
   t.loop_erp = r.quantity_or("loop_erp", dim::kNone, t.loop_erp, Range::between(0.0, 1.0));
   r.finish();
   if (t.mbd_dt > t.end) r.fail("mbd_dt", "is longer than the simulated time end");
+  // Why a cap: beyond it a run would take years; it also keeps step counts in range.
+  if (t.end / t.mbd_dt > 1e11)
+    r.fail("end", fmt::format("{:g} s at mbd_dt {:g} s is {:.3g} steps, more than any run can take",
+                              t.end, t.mbd_dt, t.end / t.mbd_dt));
   return t;
 }
 

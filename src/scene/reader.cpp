@@ -92,7 +92,7 @@ std::vector<std::pair<std::string, Reader>> Reader::named_maps(const std::string
   Reader section = map(key, false);
   if (!section.node_.IsMap()) return out;
   for (auto it = section.node_.begin(); it != section.node_.end(); ++it) {
-    std::string name = it->first.as<std::string>();
+    std::string name = doc_->key_name(it->first, section.path_);
     out.emplace_back(name, section.map(name));
   }
   return out;
@@ -239,7 +239,12 @@ std::string Reader::existing_file(const std::string& key) {
 void Reader::finish() const {
   if (!node_ || !node_.IsMap()) return;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
-    std::string key = it->first.as<std::string>();
+    std::string key = doc_->key_name(it->first, path_);
+    // yaml-cpp keeps both entries of a repeated key but reads only the first.
+    for (auto jt = node_.begin(); jt != it; ++jt)
+      if (jt->first.IsScalar() && jt->first.Scalar() == key)
+        throw InputError(doc_->where(it->first, child_path(key)),
+                         fmt::format("key '{}' is given twice", child_path(key)));
     if (used_.count(key)) continue;
     std::string known;
     for (const std::string& k : used_) known += (known.empty() ? "" : ", ") + k;

@@ -1,0 +1,5 @@
+<!-- Bad: not well-formed XML: the <link> element on line 4 is never closed. -->
+<robot name="malformed">
+  <link name="base">
+    <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+</robot>

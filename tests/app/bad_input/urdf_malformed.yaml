@@ -1,0 +1,5 @@
+# Bad: the URDF it names is not well-formed XML.
+time:
+  end: 1 s
+machine:
+  urdf: malformed.urdf

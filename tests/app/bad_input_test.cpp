@@ -1,0 +1,398 @@
+// Bad input: the real tilth binary on malformed scenes, URDFs, --set overrides and options
+// (tests/app/bad_input/). Each must exit with status 2 (never a signal, never 1), print
+// `file:LINE:COL: error: ...` naming the problem, and a failed `tilth run` writes no outputs.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <filesystem>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kBadInputDir = std::string(TILTH_SOURCE_DIR) + "/tests/app/bad_input";
+
+struct Outcome {
+  bool exited = false;  // false: killed by a signal
+  int code = -1;        // exit status, when exited
+  int signal = 0;       // signal number, when killed
+  std::string err;      // everything written to stderr
+  std::string out;      // everything written to stdout
+};
+
+// Runs tilth with `args` in `cwd`, capturing stdout and stderr. No shell is involved, so
+// arguments with spaces ("--set", "time.end=-1 s") pass through as they are.
+Outcome run_tilth(const std::vector<std::string>& args, const std::string& cwd) {
+  int err_pipe[2], out_pipe[2];
+  if (pipe(err_pipe) != 0 || pipe(out_pipe) != 0) ADD_FAILURE() << "pipe failed";
+  pid_t pid = fork();
+  if (pid == 0) {
+    dup2(err_pipe[1], STDERR_FILENO);
+    dup2(out_pipe[1], STDOUT_FILENO);
+    close(err_pipe[0]);
+    close(err_pipe[1]);
+    close(out_pipe[0]);
+    close(out_pipe[1]);
+    if (chdir(cwd.c_str()) != 0) _exit(126);
+    // Why: a hang is a failure too; SIGALRM survives exec and shows up as a signal.
+    alarm(120);
+    std::vector<char*> argv;
+    std::string bin = TILTH_BIN;
+    argv.push_back(bin.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  close(err_pipe[1]);
+  close(out_pipe[1]);
+  Outcome o;
+  // Why non-blocking reads of both pipes: a child that fills one pipe while we wait on the
+  // other would deadlock.
+  char buf[4096];
+  bool err_is_open = true, out_is_open = true;
+  fcntl(err_pipe[0], F_SETFL, O_NONBLOCK);
+  fcntl(out_pipe[0], F_SETFL, O_NONBLOCK);
+  while (err_is_open || out_is_open) {
+    bool progress = false;
+    for (auto [fd, is_open, dest] : {std::tuple{err_pipe[0], &err_is_open, &o.err},
+                                     std::tuple{out_pipe[0], &out_is_open, &o.out}}) {
+      if (!*is_open) continue;
+      ssize_t n = read(fd, buf, sizeof buf);
+      if (n > 0) {
+        dest->append(buf, static_cast<std::size_t>(n));
+        progress = true;
+      } else if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
+        *is_open = false;
+      }
+    }
+    if (!progress) usleep(1000);
+  }
+  close(err_pipe[0]);
+  close(out_pipe[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  o.exited = WIFEXITED(status);
+  o.code = o.exited ? WEXITSTATUS(status) : -1;
+  o.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  return o;
+}
+
+struct Case {
+  std::string name;                   // test name
+  std::vector<std::string> args;      // tilth arguments; "{out}" becomes a fresh output folder
+  std::string prefix;                 // stderr starts with this ("" for CLI11's own messages)
+  std::vector<std::string> contains;  // substrings of the message naming the key or problem
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+std::vector<std::string> check(const std::string& file, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a{"check", file};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+std::vector<std::string> run(const std::string& file, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a{"run", file, "--out", "{out}"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// Every location below was read off the file in tests/app/bad_input/ (1-based line:column
+// of the offending key or value); messages that come from the command line carry the
+// `--set KEY=VALUE` as their location, URDF parse errors without a position the file alone.
+const std::vector<Case> kCases = {
+    // --- YAML and the scene schema ---
+    {"yaml_syntax",
+     check("yaml_syntax.yaml"),
+     "yaml_syntax.yaml:6:7: error: ",
+     {"end of sequence flow not found"}},
+    {"not_a_mapping",
+     check("not_a_mapping.yaml"),
+     "not_a_mapping.yaml:1:1: error: ",
+     {"must be a YAML mapping"}},
+    {"unknown_key_top",
+     check("unknown_key_top.yaml"),
+     "unknown_key_top.yaml:6:1: error: ",
+     {"unknown key 'solver'"}},
+    {"unknown_key_nested",
+     check("unknown_key_nested.yaml"),
+     "unknown_key_nested.yaml:4:3: error: ",
+     {"unknown key 'time.dt'", "mbd_dt"}},
+    {"map_for_number",
+     check("map_for_number.yaml"),
+     "map_for_number.yaml:4:5: error: ",
+     {"time.end: expected a time"}},
+    {"string_for_map",
+     check("string_for_map.yaml"),
+     "string_for_map.yaml:6:10: error: ",
+     {"machine.hitch: must be a mapping"}},
+    {"bad_unit",
+     check("bad_unit.yaml"),
+     "bad_unit.yaml:3:11: error: ",
+     {"time.end", "unknown unit 'furlongs'"}},
+    // The column counts the opening quote: 'f' of furlongs is column 12.
+    {"duplicate_key",
+     check("duplicate_key.yaml"),
+     "duplicate_key.yaml:5:3: error: ",
+     {"key 'time.end' is given twice"}},
+    {"quoted_bad_unit",
+     check("quoted_bad_unit.yaml"),
+     "quoted_bad_unit.yaml:3:12: error: ",
+     {"time.end", "unknown unit 'furlongs'"}},
+    {"exponent_overflow",
+     check("exponent_overflow.yaml"),
+     "exponent_overflow.yaml:3:12: error: ",
+     {"time.end"}},
+    {"wrong_dimension",
+     check("wrong_dimension.yaml"),
+     "wrong_dimension.yaml:7:12: error: ",
+     {"machine.hitch.speed: '100 mm' has the wrong unit", "expected a speed"}},
+    {"negative_end",
+     check("negative_end.yaml"),
+     "negative_end.yaml:3:8: error: ",
+     {"time.end: '-1 s' is out of range: must be > 0"}},
+    {"loop_erp_range",
+     check("loop_erp_range.yaml"),
+     "loop_erp_range.yaml:4:13: error: ",
+     {"time.loop_erp: '2' is out of range: must be <= 1"}},
+    {"missing_end",
+     check("missing_end.yaml"),
+     "missing_end.yaml:3:3: error: ",
+     {"time.end: required value is missing"}},
+    {"missing_urdf_key",
+     check("missing_urdf_key.yaml"),
+     "missing_urdf_key.yaml:5:3: error: ",
+     {"machine.urdf: required value is missing"}},
+    {"missing_urdf_file",
+     check("missing_urdf_file.yaml"),
+     "missing_urdf_file.yaml:5:9: error: ",
+     {"machine.urdf", "'no_such_machine.urdf' does not exist"}},
+    {"missing_scene_file",
+     check("no_such_scene.yaml"),
+     "no_such_scene.yaml: error: ",
+     {"cannot open scene file"}},
+    {"unknown_param",
+     check("unknown_param.yaml"),
+     "unknown_param.yaml:8:28: error: ",
+     {"machine.position", "unknown parameter '$nope'"}},
+    {"nonscalar_key",
+     check("nonscalar_key.yaml"),
+     "nonscalar_key.yaml:7:5: error: ",
+     {"machine.drives"}},
+    {"hitch_height_float",
+     check("hitch_height_float.yaml"),
+     "hitch_height_float.yaml:10:13: error: ",
+     {"machine.hitch.height: only used with 'vertical: held'"}},
+    {"bad_choice",
+     check("bad_choice.yaml"),
+     "bad_choice.yaml:7:15: error: ",
+     {"machine.hitch.vertical: 'sideways' is not one of: held, float"}},
+    {"format_version",
+     check("format_version.yaml"),
+     "format_version.yaml:2:8: error: ",
+     {"scene format 2 is not supported"}},
+    {"log_every_short",
+     check("log_every_short.yaml"),
+     "log_every_short.yaml:8:14: error: ",
+     {"output.log_every", "shorter than time.mbd_dt"}},
+    // --- names checked against the URDF ---
+    {"drive_unknown_joint",
+     check("drive_unknown_joint.yaml"),
+     "drive_unknown_joint.yaml:8:14: error: ",
+     {"joint 'crankshaft' does not exist"}},
+    {"drive_linear_speed",
+     check("drive_linear_speed.yaml"),
+     "drive_linear_speed.yaml:8:14: error: ",
+     {"joint 'crank' is revolute: its drive speed"}},
+    {"drive_twice",
+     check("drive_twice.yaml"),
+     "drive_twice.yaml:10:14: error: ",
+     {"joint 'crank' already has a drive"}},
+    {"loop_unknown_link",
+     check("loop_unknown_link.yaml"),
+     "loop_unknown_link.yaml:10:15: error: ",
+     {"link 'rocker_arm' does not exist"}},
+    {"loop_open",
+     check("loop_open.yaml"),
+     "loop_open.yaml:8:7: error: ",
+     {"loop 'C' is open by 314.00 mm"}},
+    // --- URDF and meshes ---
+    {"urdf_malformed", check("urdf_malformed.yaml"), "malformed.urdf: error: ", {"invalid URDF"}},
+    // The second parent joint of 'rocker' in file order is close_loop, line 19.
+    {"urdf_loop",
+     check("urdf_loop.yaml"),
+     "loop.urdf:19:3: error: ",
+     {"link 'rocker' is the child of two joints", "close_loop", "machine.loops"}},
+    {"urdf_missing_mesh",
+     check("urdf_missing_mesh.yaml"),
+     "missing_mesh.urdf:3:3: error: ",
+     {"mesh file 'no_such_part.stl' does not exist"}},
+    {"urdf_package_missing",
+     check("urdf_package_missing.yaml"),
+     "package_missing.urdf:3:3: error: ",
+     {"no folder named 'no_such_package'"}},
+    {"urdf_floating",
+     check("urdf_floating.yaml"),
+     "floating.urdf:9:3: error: ",
+     {"joint 'free': type not supported"}},
+    {"urdf_massless",
+     check("urdf_massless.yaml"),
+     "massless.urdf:6:3: error: ",
+     {"link 'arm' moves on joint 'hinge' but has no mass"}},
+    // --- --set on the valid base scene ---
+    {"set_unknown_param",
+     check("valid.yaml", {"--set", "nope=1"}),
+     "--set nope=1: error: ",
+     {"'nope' is not a parameter"}},
+    {"set_param_wrong_dimension",
+     check("valid.yaml", {"--set", "crank_speed=3 m/s"}),
+     "--set crank_speed=3 m/s: error: ",
+     {"parameter 'crank_speed' is declared as '180 rpm'"}},
+    {"set_path_out_of_range",
+     check("valid.yaml", {"--set", "time.end=-1 s"}),
+     "--set time.end=-1 s: error: ",
+     {"time.end: '-1 s' is out of range"}},
+    {"set_path_wrong_joint_kind",
+     check("valid.yaml", {"--set", "machine.drives.crank.speed=1 m/s"}),
+     "--set machine.drives.crank.speed=1 m/s: error: ",
+     {"joint 'crank' is revolute"}},
+    // A parameter set on the command line is checked where the scene uses it.
+    {"set_param_then_invalid",
+     check("valid.yaml", {"--set", "end_time=-1 s"}),
+     "valid.yaml:7:8: error: ",
+     {"time.end: '$end_time' is out of range"}},
+    {"set_creates_required",
+     check("valid.yaml", {"--set", "machine.hitch.vertical=float"}),
+     "valid.yaml:22:5: error: ",
+     {"machine.hitch.down_force: required value is missing"}},
+    {"set_creates_unknown_key",
+     check("valid.yaml", {"--set", "machine.ground.height=1"}),
+     "--set machine.ground.height=1: error: ",
+     {"unknown key 'machine.ground'"}},
+    {"set_not_key_value",
+     check("valid.yaml", {"--set", "foo"}),
+     "--set foo: error: ",
+     {"expected KEY=VALUE"}},
+    {"set_value_not_yaml",
+     check("valid.yaml", {"--set", "time.end=[1"}),
+     "--set time.end=[1: error: ",
+     {"value is not valid YAML"}},
+    {"set_into_value",
+     check("valid.yaml", {"--set", "time.end.x=1"}),
+     "--set time.end.x=1: error: ",
+     {"'time.end' is a value, not a section"}},
+    {"set_index_out_of_range",
+     check("valid.yaml", {"--set", "machine.loops.C.point_a.7=1"}),
+     "--set machine.loops.C.point_a.7=1: error: ",
+     {"'7' is not an index"}},
+    {"set_into_list_item",
+     check("valid.yaml", {"--set", "machine.loops.C.point_a.1.x=1"}),
+     "--set machine.loops.C.point_a.1.x=1: error: ",
+     {"machine.loops.C.point_a.1"}},
+    {"set_empty_component",
+     check("valid.yaml", {"--set", "time..end=1"}),
+     "--set time..end=1: error: ",
+     {"empty component"}},
+    // --- command-line options (CLI11's messages carry no location) ---
+    {"check_no_scene", {"check"}, "", {"SCENE is required"}},
+    {"run_no_scene", {"run"}, "", {"SCENE is required"}},
+    {"no_subcommand", {}, "", {"subcommand is required"}},
+    {"unknown_option", check("valid.yaml", {"--bogus"}), "", {"--bogus"}},
+    {"run_end_negative", run("valid.yaml", {"--end", "-1"}), "", {"--end"}},
+    {"run_end_zero", run("valid.yaml", {"--end", "0"}), "", {"--end"}},
+    {"run_threads_negative", run("valid.yaml", {"--threads", "-2"}), "", {"--threads"}},
+    // --- tilth run fails before writing anything ---
+    {"run_bad_unit", run("bad_unit.yaml"), "bad_unit.yaml:3:11: error: ", {"furlongs"}},
+    {"run_loop_open", run("loop_open.yaml"), "loop_open.yaml:8:7: error: ", {"loop 'C'"}},
+    {"run_missing_mesh",
+     run("urdf_missing_mesh.yaml"),
+     "missing_mesh.urdf:3:3: error: ",
+     {"no_such_part.stl"}},
+    {"run_set_unknown_param",
+     run("valid.yaml", {"--set", "nope=1"}),
+     "--set nope=1: error: ",
+     {"'nope' is not a parameter"}},
+    {"run_set_out_of_range",
+     run("valid.yaml", {"--set", "time.end=-1 s"}),
+     "--set time.end=-1 s: error: ",
+     {"out of range"}},
+};
+
+class BadInput : public testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ExitsTwoWithLocatedMessage) {
+  const Case& c = GetParam();
+  fs::path out = fs::path(testing::TempDir()) / ("tilth_bad_input_" + c.name);
+  fs::remove_all(out);
+  std::vector<std::string> args = c.args;
+  for (std::string& a : args)
+    if (a == "{out}") a = out.string();
+
+  Outcome o = run_tilth(args, kBadInputDir);
+
+  ASSERT_TRUE(o.exited) << "tilth was killed by signal " << o.signal << "\nstderr:\n" << o.err;
+  EXPECT_EQ(o.code, 2) << "stderr:\n" << o.err;
+  if (!c.prefix.empty()) {
+    EXPECT_EQ(o.err.substr(0, c.prefix.size()), c.prefix) << "full stderr:\n" << o.err;
+  }
+  for (const std::string& s : c.contains)
+    EXPECT_NE(o.err.find(s), std::string::npos) << "missing '" << s << "' in:\n" << o.err;
+  // A failed run leaves no log.csv or summary.json behind.
+  EXPECT_FALSE(fs::exists(out / "log.csv")) << out;
+  EXPECT_FALSE(fs::exists(out / "summary.json")) << out;
+  fs::remove_all(out);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadInput, testing::ValuesIn(kCases),
+                         [](const testing::TestParamInfo<Case>& i) { return i.param.name; });
+
+// The base scene of the --set cases is itself valid: the failures above are the overrides'.
+TEST(BadInputBase, ValidSceneChecksClean) {
+  Outcome o = run_tilth(check("valid.yaml"), kBadInputDir);
+  ASSERT_TRUE(o.exited) << "signal " << o.signal;
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("param     crank_speed = 180 rpm"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("time      end 0.05 s, mbd_dt 0.001 s: 50 steps"), std::string::npos)
+      << o.out;
+  EXPECT_NE(o.out.find("\nok\n"), std::string::npos) << o.out;
+}
+
+// A valid --set is accepted and shows in what check prints.
+TEST(BadInputBase, ValidOverridesAreApplied) {
+  Outcome o =
+      run_tilth(check("valid.yaml", {"--set", "crank_speed=90 r/min", "--set", "time.end=20 ms"}),
+                kBadInputDir);
+  ASSERT_TRUE(o.exited) << "signal " << o.signal;
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("crank_speed = 90 r/min  (set on the command line)"), std::string::npos)
+      << o.out;
+  // 90 r/min = 3 pi rad/s = 9.42478 rad/s.
+  EXPECT_NE(o.out.find("at 9.42478 rad/s"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("end 0.02 s, mbd_dt 0.001 s: 20 steps"), std::string::npos) << o.out;
+}
+
+TEST(BadInputBase, VersionAndHelpExitZero) {
+  Outcome v = run_tilth({"--version"}, kBadInputDir);
+  ASSERT_TRUE(v.exited);
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.out.rfind("tilth ", 0), 0u) << v.out;
+  for (const char* sub : {"run", "check"}) {
+    Outcome h = run_tilth({sub, "--help"}, kBadInputDir);
+    ASSERT_TRUE(h.exited);
+    EXPECT_EQ(h.code, 0) << sub;
+    EXPECT_NE(h.out.find("--set"), std::string::npos) << sub << ":\n" << h.out;
+  }
+}
+
+}  // namespace
