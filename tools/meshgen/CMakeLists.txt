@@ -1,5 +1,6 @@
-# tilth_meshgen: the parametric source of meshes/m1_tossing/*.stl and models/m1_tossing/*.urdf.
-add_library(tilth_meshgen_lib STATIC mesh.cpp fourbar.cpp m1_model.cpp)
+# tilth_meshgen: the parametric source of meshes/{m1_tossing,rigs}/*.stl and
+# models/{m1_tossing,rigs}/*.urdf.
+add_library(tilth_meshgen_lib STATIC mesh.cpp fourbar.cpp m1_model.cpp test_rigs.cpp)
 target_include_directories(tilth_meshgen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tilth_meshgen_lib PUBLIC tilth_core PRIVATE tilth_warnings)
 

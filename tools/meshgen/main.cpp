@@ -1,5 +1,5 @@
-// tilth_meshgen: writes the committed M1 STL parts and URDF files from their parametric
-// source and prints the geometry report (docs/models/m1_tossing.md).
+// tilth_meshgen: writes the committed M1 and rig STL parts and URDF files from their
+// parametric source and prints the geometry report (docs/models/m1_tossing.md, rigs.md).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "m1_model.h"
+#include "test_rigs.h"
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
@@ -21,8 +22,8 @@ int main(int argc, char** argv) {
       report = true;
     } else {
       std::cerr << "usage: tilth_meshgen --out REPO_ROOT [--report]\n"
-                   "  writes meshes/m1_tossing/*.stl and models/m1_tossing/*.urdf under "
-                   "REPO_ROOT;\n  --report prints the geometry figures.\n";
+                   "  writes meshes/{m1_tossing,rigs}/*.stl and models/{m1_tossing,rigs}/*.urdf "
+                   "under REPO_ROOT;\n  --report prints the geometry figures.\n";
       return arg == "--help" ? 0 : 2;
     }
   }
@@ -32,7 +33,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (!out.empty()) {
-      for (const auto& [rel, bytes] : generate_all()) {
+      auto files = generate_all();
+      files.merge(generate_rigs());
+      for (const auto& [rel, bytes] : files) {
         const fs::path path = fs::path(out) / rel;
         fs::create_directories(path.parent_path());
         std::ofstream f(path, std::ios::binary);
@@ -46,7 +49,8 @@ int main(int argc, char** argv) {
     if (report) {
       const double psi = solve_mount_angle(FourBar{}, -25.0 * std::numbers::pi / 180, 0.0);
       std::cout << report_text(build_unit(psi), "m1_unit (reference)") << "\n"
-                << report_text(build_unit(0.0), "m1_unit_ad_vertical (psi = 0)");
+                << report_text(build_unit(0.0), "m1_unit_ad_vertical (psi = 0)") << "\n"
+                << rigs_report_text(build_rigs());
     }
   } catch (const std::exception& e) {
     std::cerr << "tilth_meshgen: " << e.what() << "\n";

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 namespace tilth::meshgen {
 
@@ -30,6 +31,13 @@ void add_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y0, doub
     tri(i, n + i, n + j);
     tri(i, n + j, j);
   }
+}
+
+void add_cavity_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y0, double y1) {
+  const size_t first = mesh.triangles.size();
+  add_prism_y(mesh, polygon, y0, y1);
+  for (size_t t = first; t < mesh.triangles.size(); ++t)
+    std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
 }
 
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments) {

@@ -37,6 +37,9 @@ struct MassProps {
 // Adds the prism of a convex polygon (x, z; counter-clockwise with x right and z up)
 // extruded from y0 to y1 (y0 < y1) as one closed shell.
 void add_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y0, double y1);
+// The same prism as a cavity: a closed shell with inward-facing triangles (normals point
+// into the hole, away from the material), to be placed strictly inside another shell.
+void add_cavity_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y0, double y1);
 
 // Polygon helpers, all counter-clockwise (x right, z up).
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments);
