@@ -1,0 +1,17 @@
+# tilth_dem: the discrete-element engine (State/Model, contact laws, neighbours, walls,
+# integrator, time step, bed preparation). Knows nothing of Bullet (DESIGN.md).
+# Triangle-mesh wall geometry (src/dem/mesh); the force law is applied in mesh_walls.cpp.
+add_subdirectory(mesh)
+add_library(tilth_dem model.cpp state.cpp neighbour.cpp step.cpp timestep.cpp bed.cpp
+  mesh_walls.cpp)
+target_link_libraries(tilth_dem PUBLIC tilth_core tilth_dem_mesh OpenMP::OpenMP_CXX
+  PRIVATE tilth_warnings)
+# -fno-math-errno -fno-trapping-math: sqrt without the errno branch and selects instead of
+# branches, so the batched contact loop vectorises (tilth uses neither errno nor FP traps).
+target_compile_options(tilth_dem PRIVATE -O3 -fno-math-errno -fno-trapping-math)
+# Why an option: -march=native made the dense-bed benchmark ~30 % faster (AVX-512 machine),
+# but the binaries then only run on CPUs like the build machine's.
+option(TILTH_DEM_NATIVE "Build the DEM engine for the build machine's CPU (-march=native)" OFF)
+if(TILTH_DEM_NATIVE)
+  target_compile_options(tilth_dem PRIVATE -march=native)
+endif()

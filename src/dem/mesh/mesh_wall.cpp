@@ -1,0 +1,73 @@
+// MeshWall: queries in the mesh frame through the inverse pose, results mapped to world.
+#include "dem/mesh/mesh_wall.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace tilth::dem {
+
+MeshWall::MeshWall(std::shared_ptr<const TriangleMesh> mesh, const Vec3& reference_in_mesh)
+    : mesh_(std::move(mesh)), reference_in_mesh_(reference_in_mesh) {
+  if (!mesh_) throw std::invalid_argument("MeshWall: null mesh");
+  reference_world_ = pose_ * reference_in_mesh_;
+}
+
+void MeshWall::set_pose(const Iso3& pose) {
+  pose_ = pose;
+  inv_pose_ = pose.inverse(Eigen::Isometry);
+  reference_world_ = pose_ * reference_in_mesh_;
+}
+
+void MeshWall::set_motion(const Iso3& pose, const Vec3& velocity, const Vec3& omega) {
+  set_pose(pose);
+  velocity_ = velocity;
+  omega_ = omega;
+}
+
+void MeshWall::world_bounds(Vec3& lo, Vec3& hi) const {
+  const Vec3& a = mesh_->grid().lo();
+  const Vec3& b = mesh_->grid().hi();
+  lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  hi = -lo;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 corner((k & 1) ? b.x() : a.x(), (k & 2) ? b.y() : a.y(), (k & 4) ? b.z() : a.z());
+    const Vec3 w = pose_ * corner;
+    lo = lo.cwiseMin(w);
+    hi = hi.cwiseMax(w);
+  }
+}
+
+void MeshWall::to_world(std::span<MeshContact> out) const {
+  const Mat3 rot = pose_.linear();
+  for (MeshContact& c : out) {
+    c.point = pose_ * c.point;
+    c.normal = rot * c.normal;
+    c.wall_velocity = velocity_at(c.point);
+  }
+}
+
+std::size_t MeshWall::contacts(const Vec3& centre, double radius, double skin,
+                               MeshQueryScratch& scratch, std::span<MeshContact> out) const {
+  const std::size_t n =
+      sphere_mesh_contacts(*mesh_, inv_pose_ * centre, radius, skin, scratch, out);
+  to_world(out.first(std::min(n, out.size())));
+  return n;
+}
+
+std::size_t MeshWall::candidates(const Vec3& centre, double radius,
+                                 std::span<std::uint32_t> out) const {
+  return mesh_->grid().query(inv_pose_ * centre, radius, out);
+}
+
+std::size_t MeshWall::contacts(const Vec3& centre, double radius, double skin,
+                               std::span<const std::uint32_t> candidate_tris,
+                               MeshQueryScratch& scratch, std::span<MeshContact> out) const {
+  const std::size_t n =
+      sphere_mesh_contacts(*mesh_, inv_pose_ * centre, radius, skin, candidate_tris, scratch, out);
+  to_world(out.first(std::min(n, out.size())));
+  return n;
+}
+
+}  // namespace tilth::dem

@@ -1,0 +1,54 @@
+// Moving triangle-mesh walls in the DEM step: each MeshBody is a MeshWall (geometry and
+// pose/twist, src/dem/mesh) with a material, contact history and the wrench of the step.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/vec.h"
+#include "dem/mesh/mesh_contact.h"
+#include "dem/mesh/mesh_wall.h"
+#include "dem/mesh/wrench.h"
+#include "dem/model.h"
+#include "dem/state.h"
+
+namespace tilth::dem {
+
+struct MeshBody {
+  MeshWall wall;                     // set_motion() before every step
+  int material = 0;                  // index into Model::materials
+  Vec3 torque_point = Vec3::Zero();  // m, world: the wrench's torque is about this point
+  Wrench wrench;                     // N, N m: all particles on this mesh, last step
+  std::size_t contacts = 0;          // contacts in the last step
+  // Tangential history of open contacts, keyed (particle id << 32 | feature key), sorted.
+  struct History {
+    std::uint64_t key;
+    double s[3];  // m
+  };
+  std::vector<History> history, next;
+};
+
+struct MeshWalls {
+  std::vector<MeshBody> bodies;
+  // Work buffers (grow, never shrink; one query scratch and contact buffer per thread).
+  struct PerThread {
+    MeshQueryScratch scratch;
+    std::vector<MeshContact> buffer = std::vector<MeshContact>(16);
+    std::vector<MeshBody::History> next;  // new history entries found by this thread
+  };
+  std::vector<PerThread> threads;
+  std::vector<std::uint32_t> candidates;  // particles in a mesh's bounding box
+  // Per candidate: force on the mesh (3), torque about torque_point (3), contacts (1).
+  std::vector<double> sums;
+
+  // Adds a mesh wall of `material`; reference_in_mesh as in MeshWall. Returns its index.
+  std::size_t add(std::shared_ptr<const TriangleMesh> mesh, int material,
+                  const Vec3& reference_in_mesh = Vec3::Zero());
+};
+
+// Forces of all mesh walls on the particles (added to State::f*, t*) and the wrench of
+// each mesh; returns the largest overlap fraction d / (2 R). Called by dem::step.
+double mesh_forces(const Model& model, State& state, MeshWalls& meshes);
+
+}  // namespace tilth::dem

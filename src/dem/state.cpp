@@ -1,0 +1,81 @@
+// Particle insertion and whole-state measures of dem::State.
+#include "dem/state.h"
+
+#include <numbers>
+
+namespace tilth::dem {
+
+std::uint32_t State::add_sphere(const Vec3& pos, double r, double density, int mat, const Vec3& vel,
+                                const Vec3& omega) {
+  const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  x.push_back(pos.x());
+  y.push_back(pos.y());
+  z.push_back(pos.z());
+  vx.push_back(vel.x());
+  vy.push_back(vel.y());
+  vz.push_back(vel.z());
+  wx.push_back(omega.x());
+  wy.push_back(omega.y());
+  wz.push_back(omega.z());
+  fx.push_back(0.0);
+  fy.push_back(0.0);
+  fz.push_back(0.0);
+  tx.push_back(0.0);
+  ty.push_back(0.0);
+  tz.push_back(0.0);
+  radius.push_back(r);
+  mass.push_back(m);
+  inertia.push_back(0.4 * m * r * r);
+  material.push_back(static_cast<std::uint16_t>(mat));
+  id.push_back(next_id);
+  ++n;
+  nl.valid = false;
+  forces_valid = false;
+  return next_id++;
+}
+
+void State::reserve(std::size_t count) {
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
+                  &mass, &inertia})
+    v->reserve(count);
+  material.reserve(count);
+  id.reserve(count);
+}
+
+namespace {
+template <class V>
+std::size_t cap(const V& v) {
+  return v.capacity() * sizeof(typename V::value_type);
+}
+}  // namespace
+
+std::size_t State::bytes() const {
+  std::size_t b = 0;
+  for (const auto* v :
+       {&x,     &y,     &z,     &vx,     &vy,     &vz,     &wx,        &wy,   &wz,
+        &fx,    &fy,    &fz,    &tx,     &ty,     &tz,     &radius,    &mass, &inertia,
+        &nl.sx, &nl.sy, &nl.sz, &nl.wsx, &nl.wsy, &nl.wsz, &nl.scratch})
+    b += cap(*v);
+  b += cap(material) + cap(id) + cap(nl.wall_w);
+  for (const auto* v : {&nl.row_start, &nl.nbr, &nl.slab_start, &nl.wall_p, &nl.cell_of,
+                        &nl.cell_start, &nl.order, &nl.index_of_id, &nl.saved_a, &nl.saved_b})
+    b += cap(*v);
+  b += cap(nl.x0) + cap(nl.y0) + cap(nl.z0) + cap(nl.saved_s);
+  return b;
+}
+
+double State::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    e += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]) +
+         0.5 * inertia[i] * (wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]);
+  return e;
+}
+
+Vec3 State::momentum() const {
+  Vec3 p = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) p += mass[i] * Vec3(vx[i], vy[i], vz[i]);
+  return p;
+}
+
+}  // namespace tilth::dem

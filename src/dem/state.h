@@ -1,0 +1,83 @@
+// dem::State: everything a DEM run changes (SoA particle arrays, neighbour lists with the
+// contact history, wall contacts, time, removal counters). Written by dem::step only.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/vec.h"
+#include "dem/model.h"
+
+namespace tilth::dem {
+
+// Verlet neighbour list (half list, pairs i < j in sorted order) and its contact history.
+// Rebuilt by neighbour.cpp when a particle moved more than skin/2; history survives the
+// rebuild keyed by particle ids.
+struct NeighbourList {
+  double skin = 0.0;                      // m
+  double cell = 0.0;                      // m, grid cell edge (>= 2 r_max + skin)
+  Vec3 grid_lo = Vec3::Zero();            // m, corner of cell (0, 0, 0)
+  std::size_t gx = 0, gy = 0, gz = 0;     // grid cells per axis; cell id (ix gy + iy) gz + iz
+  double r_max = 0.0;                     // m, largest radius at the last build
+  std::vector<std::uint32_t> row_start;   // first pair of particle i (n + 1)
+  std::vector<std::uint32_t> nbr;         // j of each pair (pairs; capacity may be larger)
+  std::size_t pairs = 0;                  // pairs in the list
+  std::vector<double> sx, sy, sz;         // m, tangential displacement of each pair (pairs)
+  std::vector<std::uint32_t> slab_start;  // first particle of each x-slab (slabs + 1)
+  std::vector<float> x0, y0, z0;          // m, positions at the last build (n)
+  // Plane-wall candidates: particle within r + skin of plane (wall pairs).
+  std::vector<std::uint32_t> wall_p;  // particle index (wall pairs), ascending
+  std::vector<std::uint16_t> wall_w;  // plane index (wall pairs)
+  std::vector<double> wsx, wsy, wsz;  // m, tangential displacement (wall pairs)
+  // Scratch kept between rebuilds so a rebuild does not allocate once sizes settle.
+  std::vector<std::uint32_t> cell_of;           // cell of each particle (n)
+  std::vector<std::uint32_t> cell_start;        // (cells + 1)
+  std::vector<std::uint32_t> order;             // new -> old index (n)
+  std::vector<std::uint32_t> index_of_id;       // id -> current index, or kNone (ids)
+  std::vector<double> scratch;                  // (n)
+  std::vector<std::uint32_t> saved_a, saved_b;  // ids of open contacts (contacts)
+  // m, 3 per saved contact. Why float: this buffer is ~20 % of the memory per particle;
+  // rounding the spring to 7 digits once per rebuild changes F_t by ~1e-7 of itself.
+  std::vector<float> saved_s;
+  bool valid = false;
+  std::uint64_t builds = 0;  // how many rebuilds so far
+};
+
+struct State {
+  std::size_t n = 0;                    // particles alive
+  std::vector<double> x, y, z;          // m, position (n)
+  std::vector<double> vx, vy, vz;       // m/s, velocity (n)
+  std::vector<double> wx, wy, wz;       // rad/s, angular velocity (n)
+  std::vector<double> fx, fy, fz;       // N, contact force of the last step (n)
+  std::vector<double> tx, ty, tz;       // N m, contact torque of the last step (n)
+  std::vector<double> radius;           // m (n)
+  std::vector<double> mass;             // kg (n)
+  std::vector<double> inertia;          // kg m^2, 2/5 m r^2 for a solid sphere (n)
+  std::vector<std::uint16_t> material;  // index into Model::materials (n)
+  std::vector<std::uint32_t> id;        // stable particle id, never reused (n)
+
+  double time = 0.0;                  // s
+  std::uint64_t steps = 0;            // steps taken
+  std::uint32_t next_id = 0;          // id the next added particle gets
+  std::uint64_t removed = 0;          // particles that left the domain
+  double removed_mass = 0.0;          // kg, their mass
+  bool forces_valid = false;          // f, t hold the forces of the current positions
+  double max_overlap_fraction = 0.0;  // -, max d/(R_i+R_j) of the last step
+
+  NeighbourList nl;
+
+  // Append a solid sphere at rest (or with the given velocity); returns its id.
+  // Invalidates the neighbour list.
+  std::uint32_t add_sphere(const Vec3& pos, double r, double density, int material,
+                           const Vec3& vel = Vec3::Zero(), const Vec3& omega = Vec3::Zero());
+  void reserve(std::size_t count);
+  // Bytes held by every array of the state (capacity), for the memory figure.
+  std::size_t bytes() const;
+  double kinetic_energy() const;  // J, translational + rotational
+  Vec3 momentum() const;          // kg m/s
+};
+
+inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+}  // namespace tilth::dem

@@ -1,0 +1,3 @@
+tilth_add_test(dem_mesh_test closest_point_test.cpp mesh_topology_test.cpp mesh_contact_test.cpp
+  mesh_wall_test.cpp)
+target_link_libraries(dem_mesh_test PRIVATE tilth_dem_mesh)

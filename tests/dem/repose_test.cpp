@@ -1,0 +1,116 @@
+// Angle of repose of the M1 soil parameters from a heap, by the lifted-cylinder method: a
+// square tube (a moving mesh wall) filled with spheres is lifted slowly off the floor, the
+// spheres flow out and come to rest, and the slope of the heap's flank is fitted.
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "dem/bed.h"
+#include "dem/mesh_walls.h"
+#include "dem/model.h"
+#include "dem/state.h"
+#include "dem/step.h"
+
+namespace tilth::dem {
+namespace {
+
+// Open square tube |x|, |y| <= w, 0 <= z <= h, faces pointing inwards.
+std::shared_ptr<const TriangleMesh> tube(double w, double h) {
+  std::vector<double> v;
+  std::vector<std::uint32_t> t;
+  const double c[4][2] = {{-w, -w}, {w, -w}, {w, w}, {-w, w}};
+  for (int k = 0; k < 4; ++k) {
+    const double* a = c[k];
+    const double* b = c[(k + 1) % 4];
+    const auto base = static_cast<std::uint32_t>(v.size() / 3);
+    v.insert(v.end(), {a[0], a[1], 0.0, b[0], b[1], 0.0, b[0], b[1], h, a[0], a[1], h});
+    // Going round counter-clockwise seen from above, (b - a) x z points outwards: wind
+    // the faces the other way so their normals point into the tube.
+    t.insert(t.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
+  }
+  return std::make_shared<const TriangleMesh>(v, t);
+}
+
+TEST(DemRepose, M1SoilHeapHasPhysicalAngle) {
+  const double r = 0.005;  // m, half the M1 radius to get enough spheres in a small heap
+  ModelSpec spec;
+  spec.materials.push_back({"soil", 2300, 1.0e6, 0.38});
+  spec.pairs.push_back({0, 0, {0.37, 0.44, 0.12}});
+  spec.dt = 0.2 * 0.8026e-3;  // 0.2 T_R for R = 5 mm
+  spec.domain = {Vec3(-0.5, -0.5, -0.01), Vec3(0.5, 0.5, 0.5)};
+  // The floor is steel with the M1 soil-steel pair: on a floor of the soil's own smooth
+  // plane the lowest layer rolls away and the heap flattens (15 degrees measured).
+  spec.materials.push_back({"steel", 7861, 7.9e10, 0.30});
+  spec.pairs.push_back({0, 1, {0.25, 0.81, 0.22}});
+  spec.pairs.push_back({1, 1, {0.5, 0.5, 0.0}});
+  spec.planes.push_back({"floor", Vec3::Zero(), Vec3::UnitZ(), 1});
+  const Model model(spec);
+  State s;
+  LatticeFill fill;
+  fill.region = {Vec3(-0.06, -0.06, 0.0), Vec3(0.06, 0.06, 0.3)};
+  fill.radius = r;
+  fill.radius_spread = 0.1;
+  fill.density = 2300;
+  fill.seed = 5;
+  fill_lattice(s, fill);
+  ASSERT_GE(s.n, 2500u);
+  // One thread: on a shared, loaded machine spinning OpenMP barriers make two slower.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  MeshWalls walls;
+  walls.add(tube(0.061, 0.35), 0);
+  // Settle in the tube, then lift it at 0.1 m/s until clear, then let the heap come to rest.
+  advance(model, s, 2000, &walls);
+  const double lift = 0.1;
+  double z_tube = 0.0;
+  while (z_tube < 0.32) {
+    z_tube += lift * model.dt();
+    walls.bodies[0].wall.set_motion(Iso3(Eigen::Translation3d(0, 0, z_tube)), Vec3(0, 0, lift),
+                                    Vec3::Zero());
+    step(model, s, &walls);
+  }
+  const SettleResult res = settle(model, s, 1e-9, 20000, 250);
+  omp_set_num_threads(threads);
+  EXPECT_TRUE(res.settled) << res.kinetic_energy;
+
+  // Surface profile: highest sphere top in rings of width 2 r around the axis.
+  const int nb = 30;
+  std::vector<double> top(nb, 0.0);
+  double r_heap = 0.0;
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const double rho = std::hypot(s.x[i], s.y[i]);
+    r_heap = std::max(r_heap, rho);
+    const auto b = static_cast<int>(rho / (2 * r));
+    if (b < nb)
+      top[static_cast<std::size_t>(b)] =
+          std::max(top[static_cast<std::size_t>(b)], s.z[i] + s.radius[i]);
+  }
+  // Fit h = a + b rho over the flank: rings whose top is between 25 % and 75 % of the
+  // heap's height (the flat top and the single-layer fringe left out).
+  double h_max = 0.0;
+  for (double h : top) h_max = std::max(h_max, h);
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int k = 0;
+  for (int b = 0; b < nb; ++b) {
+    const double rho = (b + 0.5) * 2 * r;
+    const double h = top[static_cast<std::size_t>(b)];
+    if (h < 0.25 * h_max || h > 0.75 * h_max) continue;
+    sx += rho, sy += h, sxx += rho * rho, sxy += rho * h, ++k;
+  }
+  ASSERT_GE(k, 4);
+  const double slope = (k * sxy - sx * sy) / (k * sxx - sx * sx);
+  const double angle = std::atan(-slope) * 180.0 / std::numbers::pi;
+  std::printf("heap of %zu spheres after %llu steps: radius %.3f m, angle of repose %.1f deg\n",
+              s.n, static_cast<unsigned long long>(res.steps), r_heap, angle);
+  // Cohesionless frictional spheres: 15 .. 45 degrees (measured 22.7, docs/physics.md).
+  EXPECT_GT(angle, 15.0);
+  EXPECT_LT(angle, 45.0);
+}
+
+}  // namespace
+}  // namespace tilth::dem
