@@ -14,7 +14,10 @@
 #include "app/progress.h"
 #include "app/summary.h"
 #include "app/version.h"
+#include "couple/bed_source.h"
 #include "couple/simulation.h"
+#include "dem/bed.h"
+#include "dem/step.h"
 #include "model/model.h"
 #include "scene/spec.h"
 
@@ -31,6 +34,10 @@ scene::Override parse_override(const std::string& text) {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
 model::Model load(const RunOptions& opt) {
   std::vector<scene::Override> overrides = opt.overrides;
   if (opt.end > 0) overrides.push_back({"time.end", fmt::format("{} s", opt.end)});
@@ -40,67 +47,129 @@ model::Model load(const RunOptions& opt) {
 
 const char* joint_type(const model::Joint& j) {
   switch (j.type) {
-    case model::Joint::Type::kRevolute:
-      return "revolute";
-    case model::Joint::Type::kContinuous:
-      return "continuous";
-    case model::Joint::Type::kPrismatic:
-      return "prismatic";
-    case model::Joint::Type::kFixed:
-      return "fixed";
+    case model::Joint::Type::kRevolute: return "revolute";
+    case model::Joint::Type::kContinuous: return "continuous";
+    case model::Joint::Type::kPrismatic: return "prismatic";
+    case model::Joint::Type::kFixed: return "fixed";
   }
   return "?";
+}
+
+void print_machine(const model::Model& m) {
+  const model::Machine& mc = m.machine;
+  fmt::print("machine   {} from {}: {} links, {:.3f} kg\n", mc.name, mc.urdf, mc.links.size(), mc.total_mass());
+  for (const model::Link& l : mc.links)
+    fmt::print("  link    {:<16} {:9.4f} kg  {} collision shapes\n", l.name, l.mass, l.collision.size());
+  for (const model::Joint& j : mc.joints)
+    fmt::print("  joint   {:<16} {:<10} {} -> {}\n", j.name, joint_type(j), mc.links[j.parent].name,
+               mc.links[j.child].name);
+  for (const model::Drive& d : m.drives)
+    fmt::print("  drive   {:<16} joint {} at {:g} {} (limit {:g} {})\n", d.name, mc.joints[d.joint].name, d.speed,
+               mc.joints[d.joint].is_angular() ? "rad/s" : "m/s", d.max_effort,
+               mc.joints[d.joint].is_angular() ? "N*m" : "N");
+  for (std::size_t i = 0; i < m.loops.size(); ++i) {
+    const model::Loop& l = m.loops[i];
+    fmt::print("  loop    {:<16} {} <-> {} (gap at start {:.3g} mm)\n", l.name, mc.links[l.a.link].name,
+               mc.links[l.b.link].name, m.loop_gap0[i] * 1e3);
+  }
+  for (const model::CoupledLink& c : m.coupled)
+    fmt::print("  contact {:<16} meshes touch the bed as '{}'\n", mc.links[c.link].name,
+               m.bed->dem->materials()[static_cast<std::size_t>(c.material)].name);
+  const scene::HitchSpec& h = m.scene.machine->hitch;
+  fmt::print("hitch     {:g} m/s along [{:g} {:g} {:g}], vertical {}\n", h.speed, h.direction.x(), h.direction.y(),
+             h.direction.z(),
+             h.vertical == scene::VerticalMode::kHeld ? "held"
+                                                      : fmt::format("floating under {:g} N down-force", h.down_force));
+  fmt::print("ground    {}\n", m.scene.ground ? fmt::format("plane at z = {:g} m", m.scene.ground->height) : "none");
+}
+
+void print_bed(const model::BedModel& b) {
+  const scene::BedSpec& s = b.spec;
+  fmt::print("bed       bin {:g} x {:g} x {:g} m, walls of '{}'\n", s.bin_hi.x() - s.bin_lo.x(),
+             s.bin_hi.y() - s.bin_lo.y(), s.bin_hi.z() - s.bin_lo.z(), s.wall_material);
+  for (const auto& mat : s.materials)
+    fmt::print("  material {:<10} density {:g} kg/m^3, G {:g} Pa, nu {:g}\n", mat.name, mat.density,
+               mat.shear_modulus, mat.poisson);
+  if (s.fill)
+    fmt::print("  fill    {} spheres of '{}', r = {:g} mm, lattice to {:g} m{}\n", b.fill_count, s.fill->material,
+               s.fill->radius * 1e3, s.fill->height,
+               s.fill->bulk_density ? fmt::format(", bulk density {:g} kg/m^3", *s.fill->bulk_density) : "");
+  fmt::print("  file    {}\n", s.file.empty() ? "none (prepared every run)"
+                                              : (fs::exists(s.file) ? s.file : s.file + " (not made yet)"));
+  fmt::print("  time step {:g} s{}; {}\n", b.dem->dt(), b.dt_auto ? " (auto)" : "", b.step.describe());
+}
+
+// Cost of the real run, measured on a short stretch of it (not guessed).
+void print_cost(const model::Model& m, std::unique_ptr<dem::State> bed) {
+  std::size_t bytes = bed ? bed->bytes() : 0;
+  std::size_t particles = bed ? bed->n : 0;
+  couple::Simulation sim(m, "", std::move(bed));
+  const long probe = std::min(m.bed ? 20L : 200L, m.base_steps());
+  auto t0 = Clock::now();
+  sim.advance(static_cast<double>(probe) * m.base_dt());
+  double per_step = seconds_since(t0) / static_cast<double>(std::max(1L, probe));
+  if (sim.has_bed()) bytes = std::max(bytes, sim.bed().bytes());
+  fmt::print("time      end {:g} s: {} steps of {:g} s{}\n", m.scene.time.end, m.base_steps(), m.base_dt(),
+             m.has_machine() && m.bed ? fmt::format(", Bullet every {} (mbd_dt {:g} s)", m.scene.time.coupling,
+                                                    m.scene.time.mbd_dt)
+                                      : "");
+  if (particles)
+    fmt::print("memory    {:.1f} MB for {} particles ({:.0f} B each)\n", static_cast<double>(bytes) / 1e6, particles,
+               static_cast<double>(bytes) / static_cast<double>(particles));
+  fmt::print("cost      {:.3g} ms per step (measured over {} steps on {} threads): about {:.1f} s for the run\n",
+             per_step * 1e3, probe, omp_get_max_threads(), per_step * static_cast<double>(m.base_steps()));
+}
+
+void print_bed_report(const couple::BedReport& r) {
+  fmt::print("bed       {} {} particles in {:.1f} s; surface at {:.4f} m; bulk density {:.1f} kg/m^3 "
+             "(cubes {}: {:.1f} .. {:.1f}); particle density {:.1f} kg/m^3{}\n",
+             r.reused ? "loaded" : "prepared", r.particles, r.wall_time, r.surface, r.bulk_density, r.cubes,
+             r.bulk_density_min, r.bulk_density_max, r.particle_density,
+             r.reused ? "" : fmt::format("; settled {:.3g} s simulated, KE {:.3g} J{}", r.settle_time,
+                                         r.kinetic_energy, r.settled ? "" : " (NOT below the bound)"));
 }
 
 }  // namespace
 
 int check_command(const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
   model::Model m = load(opt);
-  const model::Machine& mc = m.machine;
   const scene::SceneSpec& s = m.scene;
   fmt::print("scene     {} ({})\n", s.name, s.file);
   for (const scene::Param& p : s.params)
-    fmt::print("param     {} = {}{}\n", p.name, p.text,
-               p.overridden ? "  (set on the command line)" : "");
-  fmt::print("machine   {} from {}: {} links, {:.3f} kg\n", mc.name, mc.urdf, mc.links.size(),
-             mc.total_mass());
-  for (const model::Link& l : mc.links)
-    fmt::print("  link    {:<16} {:9.4f} kg  {} collision shapes\n", l.name, l.mass,
-               l.collision.size());
-  for (const model::Joint& j : mc.joints)
-    fmt::print("  joint   {:<16} {:<10} {} -> {}\n", j.name, joint_type(j), mc.links[j.parent].name,
-               mc.links[j.child].name);
-  for (const model::Drive& d : m.drives)
-    fmt::print("  drive   {:<16} joint {} at {:g} {} (limit {:g} {})\n", d.name,
-               mc.joints[d.joint].name, d.speed, mc.joints[d.joint].is_angular() ? "rad/s" : "m/s",
-               d.max_effort, mc.joints[d.joint].is_angular() ? "N*m" : "N");
-  for (std::size_t i = 0; i < m.loops.size(); ++i) {
-    const model::Loop& l = m.loops[i];
-    fmt::print("  loop    {:<16} {} <-> {} (gap at start {:.3g} mm)\n", l.name,
-               mc.links[l.a.link].name, mc.links[l.b.link].name, m.loop_gap0[i] * 1e3);
+    fmt::print("param     {} = {}{}\n", p.name, p.text, p.overridden ? "  (set on the command line)" : "");
+  if (m.has_machine()) print_machine(m);
+  std::unique_ptr<dem::State> bed;
+  if (m.bed) {
+    print_bed(*m.bed);
+    // The cost is measured on the saved bed when it can be used, else on the unsettled fill.
+    if (couple::saved_bed_usable(*m.bed)) {
+      couple::BedReport report;
+      bed = couple::obtain_bed(*m.bed, false, report);
+      fmt::print("particles {} from the saved bed\n", bed->n);
+    } else {
+      bed = std::make_unique<dem::State>();
+      dem::fill_lattice(*bed, model::lattice_fill(*m.bed));
+      fmt::print("particles {} (unsettled fill: the cost below is that of a loose bed)\n", bed->n);
+    }
+  } else {
+    fmt::print("particles none (no bed in this scene)\n");
   }
-  const scene::HitchSpec& h = s.machine.hitch;
-  fmt::print("hitch     {:g} m/s along [{:g} {:g} {:g}], vertical {}\n", h.speed, h.direction.x(),
-             h.direction.y(), h.direction.z(),
-             h.vertical == scene::VerticalMode::kHeld
-                 ? "held"
-                 : fmt::format("floating under {:g} N down-force", h.down_force));
-  fmt::print("ground    {}\n",
-             s.ground ? fmt::format("plane at z = {:g} m", s.ground->height) : "none");
-  fmt::print("time      end {:g} s, mbd_dt {:g} s: {} steps, {} solver iterations\n", s.time.end,
-             s.time.mbd_dt, m.mbd_steps(), s.time.solver_iterations);
-  fmt::print("particles none (no bed in this scene)\n");
-
-  // Cost: measured on a short stretch of the real run, not guessed.
-  couple::Simulation sim(m, "");
-  const long probe = std::min(200L, m.mbd_steps());
-  auto t0 = std::chrono::steady_clock::now();
-  sim.advance(static_cast<double>(probe) * s.time.mbd_dt);
-  double per_step = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
-                    static_cast<double>(std::max(1L, probe));
-  fmt::print("cost      {:.3g} ms per step (measured over {} steps): about {:.1f} s for the run\n",
-             per_step * 1e3, probe, per_step * static_cast<double>(m.mbd_steps()));
+  print_cost(m, std::move(bed));
   fmt::print("ok\n");
+  return kExitOk;
+}
+
+int prepare_command(const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  model::Model m = load(opt);
+  if (!m.bed || !m.bed->spec.fill)
+    throw InputError({opt.scene, 0, 0}, "tilth prepare needs a scene with bed.fill");
+  couple::BedReport report;
+  auto progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  auto bed = couple::obtain_bed(*m.bed, true, report, progress);
+  print_bed_report(report);
+  if (m.bed->spec.file.empty()) fmt::print("note: the scene has no bed.file, so nothing was saved\n");
   return kExitOk;
 }
 
@@ -110,43 +179,46 @@ int run_command(const RunOptions& opt) {
   fs::path out = opt.out.empty() ? fs::path("out") / m.scene.name : fs::path(opt.out);
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (ec)
-    throw InputError({"--out " + out.string(), 0, 0},
-                     fmt::format("cannot create folder: {}", ec.message()));
+  if (ec) throw InputError({"--out " + out.string(), 0, 0}, fmt::format("cannot create folder: {}", ec.message()));
 
   Summary summary(m, (out / "summary.json").string());
   summary.write("running");
   std::unique_ptr<couple::Simulation> sim_ptr;
   try {
-    sim_ptr = std::make_unique<couple::Simulation>(m, out.string());
+    std::unique_ptr<dem::State> bed;
+    if (m.bed) {
+      couple::BedReport report;
+      bool tty = isatty(STDERR_FILENO) != 0;
+      bed = couple::obtain_bed(*m.bed, false, report, [tty](const std::string& line) {
+        if (tty) fmt::print(stderr, "{}\n", line);
+      });
+      summary.set_bed(report);
+    }
+    sim_ptr = std::make_unique<couple::Simulation>(m, out.string(), std::move(bed));
   } catch (const std::exception& e) {
-    // E.g. no OpenGL context for the frames: say so in the summary too.
+    // E.g. no OpenGL context for the frames, or a bed that cannot settle: say so there too.
     summary.write("failed", e.what());
     throw;
   }
   couple::Simulation& sim = *sim_ptr;
   Progress progress(m.scene.time.end, isatty(STDERR_FILENO) != 0);
   sim.on_row = [&](const std::vector<double>& row) { progress.update(row[0]); };
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   try {
     sim.advance(m.scene.time.end);
   } catch (const std::exception& e) {
     progress.finish();
-    summary.set_run(sim,
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    summary.set_run(sim, seconds_since(t0));
     summary.write("failed", e.what());
     std::cerr << fmt::format("tilth: outputs so far are in {}/\n", out.string());
     throw;
   }
   progress.finish();
-  summary.set_run(sim,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  summary.set_run(sim, seconds_since(t0));
   summary.write("complete");
-  std::string frames =
-      sim.frames_written() ? fmt::format(", frames/ with {} images", sim.frames_written()) : "";
-  fmt::print(
-      "tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json{})\n",
-      kVersion, m.scene.name, sim.time(), sim.steps(), out.string(), frames);
+  std::string frames = sim.frames_written() ? fmt::format(", frames/ with {} images", sim.frames_written()) : "";
+  fmt::print("tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json{})\n", kVersion,
+             m.scene.name, sim.time(), sim.steps(), out.string(), frames);
   return kExitOk;
 }
 

@@ -19,6 +19,7 @@ struct RunOptions {
 
 int run_command(const RunOptions& options);
 int check_command(const RunOptions& options);
+int prepare_command(const RunOptions& options);
 
 // "key=value" -> Override; throws InputError naming the option on a malformed one.
 scene::Override parse_override(const std::string& text);

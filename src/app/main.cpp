@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run->add_option("--threads", opt.threads, "worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
+  CLI::App* prepare = cli.add_subcommand("prepare", "fill and settle the scene's bed and save it to bed.file");
+  add_scene_options(prepare);
+  prepare->add_option("--threads", opt.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
   CLI::App* check =
       cli.add_subcommand("check", "validate a scene and print what the run will hold and cost");
   add_scene_options(check);
@@ -44,6 +47,7 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& s : sets) opt.overrides.push_back(app::parse_override(s));
     if (run->parsed()) return app::run_command(opt);
+    if (prepare->parsed()) return app::prepare_command(opt);
     return app::check_command(opt);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';

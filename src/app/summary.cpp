@@ -21,8 +21,16 @@ Summary::Summary(const model::Model& m, std::string path) : path_(std::move(path
   }
   json_["params"] = params;
   json_["settings"] = post::yaml_to_json(m.scene.settings);
-  json_["machine"]["urdf"] = m.machine.urdf;
-  json_["machine"]["mass_kg"] = m.machine.total_mass();
+  if (m.has_machine()) {
+    json_["machine"]["urdf"] = m.machine.urdf;
+    json_["machine"]["mass_kg"] = m.machine.total_mass();
+  }
+  if (m.bed) {
+    json_["time"]["dem_dt_s"] = m.bed->dem->dt();
+    json_["time"]["dem_dt_auto"] = m.bed->dt_auto;
+    json_["time"]["rayleigh_time_s"] = m.bed->step.rayleigh_time;
+    json_["time"]["stable_dt_s"] = m.bed->step.stable_dt;
+  }
   json_["time"]["mbd_dt_s"] = m.scene.time.mbd_dt;
   json_["time"]["end_s"] = m.scene.time.end;
 }
@@ -42,6 +50,24 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
     signals[sim.columns()[i]] = sj;
   }
   json_["signals"] = signals;
+}
+
+void Summary::set_bed(const couple::BedReport& r) {
+  post::Json b = post::Json::object();
+  b["source"] = r.reused ? "loaded" : "prepared";
+  b["particles"] = static_cast<long>(r.particles);
+  b["wall_s"] = r.wall_time;
+  b["settle_simulated_s"] = r.settle_time;
+  b["settled"] = r.settled;
+  b["kinetic_energy_J"] = r.kinetic_energy;
+  b["surface_m"] = r.surface;
+  b["particle_density_kg_m3"] = r.particle_density;
+  b["bulk_density_kg_m3"] = r.bulk_density;
+  b["bulk_density_min_kg_m3"] = r.bulk_density_min;
+  b["bulk_density_max_kg_m3"] = r.bulk_density_max;
+  b["density_cubes"] = static_cast<long>(r.cubes);
+  b["memory_bytes"] = static_cast<long>(r.bytes);
+  json_["bed"] = b;
 }
 
 void Summary::write(const std::string& status, const std::string& message) {

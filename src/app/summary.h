@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "couple/bed_source.h"
 #include "couple/simulation.h"
 #include "model/model.h"
 #include "post/json.h"
@@ -14,6 +15,7 @@ class Summary {
  public:
   Summary(const model::Model& model, std::string path);
   void set_run(const couple::Simulation& sim, double wall_seconds);
+  void set_bed(const couple::BedReport& report);
   // Rewrites the file atomically with `status` ("running", "complete", "failed").
   void write(const std::string& status, const std::string& message = "");
 

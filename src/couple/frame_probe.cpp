@@ -1,71 +1,125 @@
 #include "couple/frame_probe.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include <fmt/format.h>
 
 namespace tilth::couple {
 
+namespace {
+constexpr double kDeg = 180.0 / std::numbers::pi;
+// Depth layers of SPEC M2: 0-50, 50-100, 100-150 mm below the surface, then deeper.
+constexpr double kLayer = 0.05;  // m
+}  // namespace
+
 FrameProbe::FrameProbe(const model::Model& model, const scene::FramesSpec& spec, std::string folder)
-    : model_(model),
-      spec_(spec),
-      folder_(std::move(folder)),
-      renderer_(std::make_unique<render::Renderer>()) {
+    : model_(model), spec_(spec), folder_(std::move(folder)), renderer_(std::make_unique<render::Renderer>()) {
   std::filesystem::create_directories(folder_);
 }
 
-render::Frame FrameProbe::build(const mbd::Multibody& machine) const {
+render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State* bed, double time) {
   render::Frame f;
   f.width = spec_.width;
   f.height = spec_.height;
-  const model::Machine& mc = model_.machine;
-  for (std::size_t l = 0; l < mc.links.size(); ++l) {
-    Iso3 pose = machine.link_state(static_cast<int>(l)).pose;
-    // Visual geometry if the URDF has it, else what collides.
-    const std::vector<model::Geometry>& geoms =
-        mc.links[l].visual.empty() ? mc.links[l].collision : mc.links[l].visual;
-    for (const model::Geometry& g : geoms) {
-      if (g.kind != model::Geometry::Kind::kMesh) continue;  // primitives are not drawn yet
-      render::MeshInstance mi;
-      mi.vertices = g.mesh->vertices;
-      mi.triangles = g.mesh->triangles;
-      mi.pose = pose * g.origin;
-      f.meshes.push_back(mi);
+  if (machine) {
+    const model::Machine& mc = model_.machine;
+    for (std::size_t l = 0; l < mc.links.size(); ++l) {
+      Iso3 pose = machine->link_state(static_cast<int>(l)).pose;
+      // Visual geometry if the URDF has it, else what collides.
+      const auto& geoms = mc.links[l].visual.empty() ? mc.links[l].collision : mc.links[l].visual;
+      for (const model::Geometry& g : geoms) {
+        if (g.kind != model::Geometry::Kind::kMesh) continue;  // primitives are not drawn yet
+        render::MeshInstance mi;
+        mi.vertices = g.mesh->vertices;
+        mi.triangles = g.mesh->triangles;
+        mi.pose = pose * g.origin;
+        f.meshes.push_back(mi);
+      }
+    }
+    if (model_.scene.ground) {
+      // The ground as a translucent slab under the machine's path.
+      Vec3 c = machine->link_state(mc.root).pose.translation();
+      render::BoxOutline ground;
+      double h = model_.scene.ground->height;
+      ground.lo = Vec3(c.x() - 1.5, c.y() - 1.0, h - 0.02);
+      ground.hi = Vec3(c.x() + 1.5, c.y() + 1.0, h);
+      ground.face_alpha = 0.25;
+      ground.colour = {120, 95, 70};
+      f.boxes.push_back(ground);
     }
   }
-  if (model_.scene.ground) {
-    // The ground as a translucent slab under the machine's path.
-    Vec3 c = machine.link_state(mc.root).pose.translation();
-    render::BoxOutline ground;
-    double h = model_.scene.ground->height;
-    ground.lo = Vec3(c.x() - 1.5, c.y() - 1.0, h - 0.02);
-    ground.hi = Vec3(c.x() + 1.5, c.y() + 1.0, h);
-    ground.face_alpha = 0.25;
-    ground.colour = {120, 95, 70};
-    f.boxes.push_back(ground);
+  if (bed && bed->n > 0) {
+    const std::size_t n = bed->n;
+    render::SphereSet s;
+    s.x = std::span<const double>(bed->x.data(), n);
+    s.y = std::span<const double>(bed->y.data(), n);
+    s.z = std::span<const double>(bed->z.data(), n);
+    s.radius = std::span<const double>(bed->radius.data(), n);
+    scalar_.resize(n);
+    if (spec_.color == "speed") {
+      for (std::size_t i = 0; i < n; ++i)
+        scalar_[i] = std::sqrt(bed->vx[i] * bed->vx[i] + bed->vy[i] * bed->vy[i] + bed->vz[i] * bed->vz[i]);
+      s.map = render::ColourMap::viridis;
+      s.label = "speed [m/s]";
+    } else if (spec_.color == "layer") {
+      if (start_z_.empty()) {
+        start_z_.assign(bed->next_id, 0.0);
+        start_surface_ = *std::max_element(bed->z.begin(), bed->z.begin() + static_cast<long>(n));
+        for (std::size_t i = 0; i < n; ++i) start_z_[bed->id[i]] = bed->z[i];
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        double z0 = bed->id[i] < start_z_.size() ? start_z_[bed->id[i]] : start_surface_;
+        scalar_[i] = std::min(3.0, std::floor((start_surface_ - z0) / kLayer));
+      }
+      s.map = render::ColourMap::categorical;
+      s.scalar_min = 0.0;
+      s.scalar_max = 3.0;
+      s.label = "start layer";
+      s.category_names = {"0-50 mm", "50-100 mm", "100-150 mm", "deeper"};
+    } else {
+      for (std::size_t i = 0; i < n; ++i) scalar_[i] = bed->material[i];
+      s.map = render::ColourMap::categorical;
+      s.label = "material";
+      for (const auto& m : model_.bed->dem->materials()) s.category_names.push_back(m.name);
+    }
+    s.scalar = scalar_;
+    f.spheres.push_back(s);
+    const scene::BedSpec& b = model_.bed->spec;
+    render::BoxOutline bin;
+    bin.lo = b.bin_lo;
+    bin.hi = b.bin_hi;
+    f.boxes.push_back(bin);
   }
   const double aspect = static_cast<double>(f.width) / f.height;
   if (spec_.camera == "explicit") {
     f.camera.eye = spec_.eye;
     f.camera.target = spec_.target;
     f.camera.up = spec_.up;
-    f.camera.fov_y_deg = spec_.fov * 180.0 / 3.14159265358979323846;
+    f.camera.fov_y_deg = spec_.fov * kDeg;
   } else {
     render::Aabb box = render::content_bounds(f);
-    // Follow the machine: its bounding box moves with it.
+    // Follow the machine when there is one (the bin would make it tiny), else the bed.
     Vec3 target = box.centre();
-    f.camera = render::camera_preset(render::parse_camera_preset(spec_.camera.c_str()), box, aspect,
-                                     target, render::PresetAxes{},
-                                     spec_.fov * 180.0 / 3.14159265358979323846);
+    if (machine && spec_.camera == "follow") {
+      render::Frame only_machine;
+      only_machine.meshes = f.meshes;
+      render::Aabb mbox = render::content_bounds(only_machine);
+      box = mbox;
+      target = mbox.centre();
+    }
+    f.camera = render::camera_preset(render::parse_camera_preset(spec_.camera.c_str()), box, aspect, target,
+                                     render::PresetAxes{}, spec_.fov * kDeg);
   }
   if (spec_.slab) f.slab = render::Slab{spec_.slab_normal, (*spec_.slab)[0], (*spec_.slab)[1]};
-  f.overlay.text = fmt::format("{}\n{}", model_.scene.name, render::time_label(machine.time()));
+  f.overlay.text = fmt::format("{}\n{}", model_.scene.name, render::time_label(time));
   return f;
 }
 
-void FrameProbe::write(const mbd::Multibody& machine, long index) {
-  renderer_->render_png(build(machine),
-                        std::filesystem::path(folder_) / fmt::format("{:06d}.png", index));
+void FrameProbe::write(const mbd::Multibody* machine, const dem::State* bed, double time, long index) {
+  renderer_->render_png(build(machine, bed, time), std::filesystem::path(folder_) / fmt::format("{:06d}.png", index));
   ++written_;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/step.h"
+
 namespace tilth::couple {
 
 void SignalStats::add(double v) {
@@ -18,82 +20,138 @@ double SignalStats::rms() const {
   return count ? std::sqrt(sum_sq / static_cast<double>(count)) : 0.0;
 }
 
-Simulation::Simulation(const model::Model& model, const std::string& out_dir)
-    : model_(model), mbd_(model) {
-  const model::Machine& mc = model.machine;
+Simulation::Simulation(const model::Model& model, const std::string& out_dir,
+                       std::unique_ptr<dem::State> bed)
+    : model_(model), bed_(std::move(bed)) {
+  if (model.has_machine()) mbd_ = std::make_unique<mbd::Multibody>(model);
+  if (model.bed && !bed_) throw std::logic_error("a scene with a bed needs its settled state");
+  if (mbd_ && bed_ && !model.coupled.empty()) walls_ = std::make_unique<LinkWalls>(model);
+  coupling_ = model.bed ? model.scene.time.coupling : 1;
+
   columns_.push_back("t");
-  for (const model::Joint& j : mc.joints) {
-    if (!j.moves()) continue;
-    columns_.push_back(j.name + ".angle");
-    columns_.push_back(j.name + ".speed");
+  if (mbd_) {
+    const model::Machine& mc = model.machine;
+    for (const model::Joint& j : mc.joints) {
+      if (!j.moves()) continue;
+      columns_.push_back(j.name + ".angle");
+      columns_.push_back(j.name + ".speed");
+    }
+    for (const model::Drive& d : model.drives)
+      columns_.push_back(mc.joints[d.joint].name + (mc.joints[d.joint].is_angular() ? ".torque" : ".force"));
+    for (const char* c : {"hitch.position", "hitch.speed", "hitch.height", "hitch.draft", "hitch.vertical"})
+      columns_.emplace_back(c);
+    for (const model::Loop& l : model.loops) columns_.push_back("loop." + l.name + ".gap");
+    if (walls_)
+      for (std::size_t i = 0; i < walls_->count(); ++i) {
+        const std::string& name = mc.links[static_cast<std::size_t>(walls_->link(i))].name;
+        for (const char* c : {".soil_fx", ".soil_fy", ".soil_fz"}) columns_.push_back(name + c);
+      }
   }
-  for (const model::Drive& d : model.drives)
-    columns_.push_back(mc.joints[d.joint].name +
-                       (mc.joints[d.joint].is_angular() ? ".torque" : ".force"));
-  for (const char* c :
-       {"hitch.position", "hitch.speed", "hitch.height", "hitch.draft", "hitch.vertical"})
-    columns_.emplace_back(c);
-  for (const model::Loop& l : model.loops) columns_.push_back("loop." + l.name + ".gap");
+  if (bed_)
+    for (const char* c : {"bed.particles", "bed.removed", "bed.removed_mass", "bed.kinetic_energy",
+                          "bed.max_overlap"})
+      columns_.emplace_back(c);
   if (!out_dir.empty()) log_ = std::make_unique<post::CsvLog>(out_dir + "/log.csv", columns_);
   stats_.resize(columns_.size());
-  // Why round: log_every is a multiple of mbd_dt in practice; rounding avoids drift.
-  log_every_steps_ =
-      std::max(1L, std::lround(model.scene.output.log_every / model.scene.time.mbd_dt));
+  const double base = model.base_dt();
+  // Why round: intervals are multiples of the step in practice; rounding avoids drift.
+  log_every_steps_ = std::max(1L, std::lround(model.scene.output.log_every / base));
   if (!out_dir.empty() && model.scene.output.frames) {
     const scene::FramesSpec& fs = *model.scene.output.frames;
     frames_ = std::make_unique<FrameProbe>(model, fs, out_dir + "/frames");
-    frame_every_steps_ = std::max(1L, std::lround(fs.every / model.scene.time.mbd_dt));
+    frame_every_steps_ = std::max(1L, std::lround(fs.every / base));
   }
 }
 
-void Simulation::probes() {
-  if (mbd_.steps() >= next_log_step_) {
-    log_row();
-    next_log_step_ += log_every_steps_;
-  }
-  if (frames_ && mbd_.steps() >= next_frame_step_) {
-    frames_->write(mbd_, mbd_.steps() / frame_every_steps_);
-    next_frame_step_ += frame_every_steps_;
-  }
-}
+Simulation::~Simulation() = default;
+
+double Simulation::time() const { return bed_ ? bed_->time : mbd_->time(); }
 
 std::vector<double> Simulation::sample() const {
-  const model::Machine& mc = model_.machine;
   std::vector<double> v;
   v.reserve(columns_.size());
-  v.push_back(mbd_.time());
-  for (std::size_t j = 0; j < mc.joints.size(); ++j) {
-    if (!mc.joints[j].moves()) continue;
-    v.push_back(mbd_.joint_position(static_cast<int>(j)));
-    v.push_back(mbd_.joint_velocity(static_cast<int>(j)));
+  v.push_back(time());
+  if (mbd_) {
+    const model::Machine& mc = model_.machine;
+    for (std::size_t j = 0; j < mc.joints.size(); ++j) {
+      if (!mc.joints[j].moves()) continue;
+      v.push_back(mbd_->joint_position(static_cast<int>(j)));
+      v.push_back(mbd_->joint_velocity(static_cast<int>(j)));
+    }
+    for (std::size_t d = 0; d < model_.drives.size(); ++d) v.push_back(mbd_->drive_effort(static_cast<int>(d)));
+    v.push_back(mbd_->hitch_position());
+    v.push_back(mbd_->hitch_speed());
+    v.push_back(mbd_->hitch_height());
+    v.push_back(mbd_->hitch_draft());
+    v.push_back(mbd_->hitch_vertical());
+    for (std::size_t l = 0; l < model_.loops.size(); ++l) v.push_back(mbd_->loop_gap(static_cast<int>(l)));
+    if (walls_)
+      for (std::size_t i = 0; i < walls_->count(); ++i) {
+        const Vec3& f = walls_->last_wrench(i).force;
+        v.insert(v.end(), {f.x(), f.y(), f.z()});
+      }
   }
-  for (std::size_t d = 0; d < model_.drives.size(); ++d)
-    v.push_back(mbd_.drive_effort(static_cast<int>(d)));
-  v.push_back(mbd_.hitch_position());
-  v.push_back(mbd_.hitch_speed());
-  v.push_back(mbd_.hitch_height());
-  v.push_back(mbd_.hitch_draft());
-  v.push_back(mbd_.hitch_vertical());
-  for (std::size_t l = 0; l < model_.loops.size(); ++l)
-    v.push_back(mbd_.loop_gap(static_cast<int>(l)));
+  if (bed_) {
+    v.push_back(static_cast<double>(bed_->n));
+    v.push_back(static_cast<double>(bed_->removed));
+    v.push_back(bed_->removed_mass);
+    v.push_back(bed_->kinetic_energy());
+    v.push_back(bed_->max_overlap_fraction);
+  }
   return v;
 }
 
 void Simulation::log_row() {
   std::vector<double> v = sample();
   // The start row carries no efforts yet: statistics cover the rows after it.
-  if (mbd_.steps() > 0)
+  if (steps_ > 0)
     for (std::size_t i = 0; i < v.size(); ++i) stats_[i].add(v[i]);
   if (log_) log_->row(v);
   if (on_row) on_row(v);
 }
 
+void Simulation::probes() {
+  if (steps_ >= next_log_step_) {
+    log_row();
+    next_log_step_ += log_every_steps_;
+  }
+  if (frames_ && steps_ >= next_frame_step_) {
+    frames_->write(mbd_.get(), bed_.get(), time(), steps_ / frame_every_steps_);
+    next_frame_step_ += frame_every_steps_;
+  }
+}
+
+void Simulation::step() {
+  if (!bed_) {
+    mbd_->step();
+  } else if (!mbd_) {
+    dem::step(*model_.bed->dem, *bed_);
+  } else {
+    // Coupled: k DEM steps with the walls following the links, then one Bullet step
+    // under the averaged wrench (LinkWalls).
+    const long j = steps_ % coupling_;
+    const double dt = model_.bed->dem->dt();
+    if (walls_) {
+      if (j == 0) walls_->begin_interval(*mbd_);
+      // dem::step computes forces at the end of its step: walls go where they will be then.
+      walls_->place(static_cast<double>(j + 1) * dt);
+    }
+    dem::step(*model_.bed->dem, *bed_, walls_ ? &walls_->walls() : nullptr);
+    if (walls_) walls_->accumulate();
+    if (j == coupling_ - 1) {
+      if (walls_) walls_->apply(*mbd_);
+      mbd_->step();
+    }
+  }
+  ++steps_;
+}
+
 void Simulation::advance(double until) {
-  const double dt = model_.scene.time.mbd_dt;
+  const double dt = model_.base_dt();
   // The row at t = 0 shows the start state (efforts are zero before any step).
-  if (mbd_.steps() == 0 && next_log_step_ == 0) probes();
-  while (mbd_.time() + 0.5 * dt < until) {
-    mbd_.step();
+  if (steps_ == 0 && next_log_step_ == 0) probes();
+  while (time() + 0.5 * dt < until) {
+    step();
     probes();
   }
 }

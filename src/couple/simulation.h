@@ -1,5 +1,6 @@
-// Simulation::advance(until): steps the machine (and, from issue 4 on, the bed) and runs
-// the probes (CSV log rows, statistics) at their own intervals.
+// Simulation::advance(until): steps the machine (Bullet), the bed (DEM) or both, coupled
+// through LinkWalls, and runs the probes (CSV log rows, statistics, frames) at their own
+// intervals. Holds only what the scene uses.
 #pragma once
 
 #include <functional>
@@ -8,6 +9,8 @@
 #include <vector>
 
 #include "couple/frame_probe.h"
+#include "couple/link_walls.h"
+#include "dem/state.h"
 #include "mbd/multibody.h"
 #include "model/model.h"
 #include "post/csv_log.h"
@@ -27,16 +30,23 @@ struct SignalStats {
 class Simulation {
  public:
   // `out_dir` empty: no files at all (tests); else log.csv and, when the scene asks for
-  // them, frames/ inside it.
-  Simulation(const model::Model& model, const std::string& out_dir);
+  // them, frames/ inside it. `bed`: the settled bed to start from (scenes with a bed).
+  Simulation(const model::Model& model, const std::string& out_dir, std::unique_ptr<dem::State> bed = {});
+  ~Simulation();
 
   // Steps until the simulated time reaches `until` (s). Throws NumericalError.
   void advance(double until);
-  double time() const { return mbd_.time(); }
-  long steps() const { return mbd_.steps(); }
+  double time() const;
+  long steps() const { return steps_; }  // base steps (DEM when there is a bed)
 
-  const mbd::Multibody& machine() const { return mbd_; }
-  mbd::Multibody& machine() { return mbd_; }
+  bool has_machine() const { return mbd_ != nullptr; }
+  bool has_bed() const { return bed_ != nullptr; }
+  const mbd::Multibody& machine() const { return *mbd_; }
+  mbd::Multibody& machine() { return *mbd_; }
+  const dem::State& bed() const { return *bed_; }
+  dem::State& bed() { return *bed_; }
+  const LinkWalls* walls() const { return walls_.get(); }
+
   const std::vector<std::string>& columns() const { return columns_; }
   // Statistics per logged column (same order as columns()), over the logged rows.
   const std::vector<SignalStats>& stats() const { return stats_; }
@@ -45,12 +55,17 @@ class Simulation {
   std::function<void(const std::vector<double>&)> on_row;
 
  private:
+  void step();
   std::vector<double> sample() const;
   void log_row();
   void probes();
 
   const model::Model& model_;
-  mbd::Multibody mbd_;
+  std::unique_ptr<mbd::Multibody> mbd_;
+  std::unique_ptr<dem::State> bed_;
+  std::unique_ptr<LinkWalls> walls_;
+  int coupling_ = 1;  // DEM steps per Bullet step
+  long steps_ = 0;
   std::vector<std::string> columns_;
   std::unique_ptr<post::CsvLog> log_;
   std::vector<SignalStats> stats_;

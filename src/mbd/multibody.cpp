@@ -201,7 +201,7 @@ Multibody::Multibody(const model::Model& model) : impl_(std::make_unique<Impl>()
   I.bullet_link.assign(mc.links.size(), -1);
   I.joint_link.assign(mc.joints.size(), -1);
 
-  const Vec3 d = sc.machine.hitch.direction;
+  const Vec3 d = sc.machine->hitch.direction;
   const Iso3 root_b = model.root_start * I.frames[mc.root].in_link;  // root Bullet frame, world
   // Carriage: world-aligned, at the origin when q = 0, sliding along the travel direction.
   mb.setupPrismatic(kCarriage, kCarriageMass, btVector3(1e-3, 1e-3, 1e-3), -1,
@@ -252,7 +252,7 @@ Multibody::Multibody(const model::Model& model) : impl_(std::make_unique<Impl>()
   I.world->addMultiBody(&mb, kMachineGroup, 0);
 
   // Initial state: consistent velocities so motors do not start at their limits (STACK.md).
-  mb.setJointVel(kCarriage, sc.machine.hitch.speed);
+  mb.setJointVel(kCarriage, sc.machine->hitch.speed);
   for (std::size_t ji = 0; ji < mc.joints.size(); ++ji) {
     if (!mc.joints[ji].moves()) continue;
     mb.setJointPos(I.joint_link[ji], model.q0[ji]);
@@ -277,7 +277,7 @@ Multibody::Multibody(const model::Model& model) : impl_(std::make_unique<Impl>()
   }
 
   // Tractor: holds the travel speed; holds the height or lets the machine float.
-  const scene::HitchSpec& h = sc.machine.hitch;
+  const scene::HitchSpec& h = sc.machine->hitch;
   I.draft_motor = I.add_motor(kCarriage, h.speed, h.max_draft, dt);
   if (h.vertical == scene::VerticalMode::kHeld) {
     I.height_target = (h.height ? *h.height : model.root_start.translation().z()) -
@@ -329,7 +329,7 @@ void Multibody::step() {
   Impl& I = *impl_;
   const double dt = model_.scene.time.mbd_dt;
   btMultiBody& mb = *I.body;
-  const scene::HitchSpec& h = model_.scene.machine.hitch;
+  const scene::HitchSpec& h = model_.scene.machine->hitch;
   if (h.vertical == scene::VerticalMode::kFloat)
     mb.addLinkForce(kRootLink, btVector3(0, 0, -h.down_force));
   for (const model::PassiveJoint& p : model_.passive) {

@@ -11,6 +11,10 @@ long Model::mbd_steps() const {
   return static_cast<long>(std::ceil(scene.time.end / scene.time.mbd_dt - 1e-9));
 }
 
+double Model::base_dt() const { return bed ? bed->dem->dt() : scene.time.mbd_dt; }
+
+long Model::base_steps() const { return static_cast<long>(std::ceil(scene.time.end / base_dt() - 1e-9)); }
+
 namespace {
 
 int joint_or_fail(const Machine& m, const std::string& name, const SourceLocation& where) {
@@ -89,7 +93,7 @@ double subtree_inertia(const Machine& mc, int joint) {
 void check_passive_stability(const Model& m, const PassiveJoint& p, const scene::SceneSpec& s) {
   const Joint& j = m.machine.joints[p.joint];
   SourceLocation where = j.where;
-  for (const scene::JointSpec& js : s.machine.joints)
+  for (const scene::JointSpec& js : s.machine->joints)
     if (js.joint == j.name) where = js.where;
   const double dt = s.time.mbd_dt;
   const double inertia = subtree_inertia(m.machine, p.joint);
@@ -111,16 +115,13 @@ void check_passive_stability(const Model& m, const PassiveJoint& p, const scene:
                    j.name, p.damping, inertia, inertia / p.damping, dt, 0.2 * inertia / p.damping));
 }
 
-}  // namespace
-
-Model compile(const scene::SceneSpec& s) {
-  Model m;
-  m.scene = s;
-  m.machine = load_urdf(s.machine.urdf);
+// The machine half of the Model: URDF, drives, passive joints, loops, start state.
+void compile_machine(Model& m, const scene::SceneSpec& s) {
+  m.machine = load_urdf(s.machine->urdf);
   const Machine& mc = m.machine;
 
   std::vector<bool> driven(mc.joints.size(), false);
-  for (const scene::DriveSpec& d : s.machine.drives) {
+  for (const scene::DriveSpec& d : s.machine->drives) {
     Drive drive;
     drive.name = d.name;
     drive.joint = joint_or_fail(mc, d.joint, d.joint_where);
@@ -144,7 +145,7 @@ Model compile(const scene::SceneSpec& s) {
   for (int ji = 0; ji < static_cast<int>(mc.joints.size()); ++ji)
     if (mc.joints[ji].moves() && mc.joints[ji].damping > 0.0)
       m.passive.push_back({ji, 0.0, mc.joints[ji].damping, 0.0});
-  for (const scene::JointSpec& js : s.machine.joints) {
+  for (const scene::JointSpec& js : s.machine->joints) {
     int ji = joint_or_fail(mc, js.joint, js.where);
     const Joint& j = mc.joints[ji];
     PassiveJoint* p = nullptr;
@@ -172,7 +173,7 @@ Model compile(const scene::SceneSpec& s) {
 
   for (std::size_t i = 0; i < m.passive.size(); ++i) check_passive_stability(m, m.passive[i], s);
 
-  for (const scene::LoopSpec& ls : s.machine.loops) {
+  for (const scene::LoopSpec& ls : s.machine->loops) {
     Loop loop;
     loop.name = ls.name;
     loop.a = {link_or_fail(mc, ls.link_a, ls.link_a_where), ls.point_a};
@@ -180,7 +181,7 @@ Model compile(const scene::SceneSpec& s) {
     m.loops.push_back(loop);
   }
 
-  m.root_start = pose_from(s.machine.position, s.machine.rpy);
+  m.root_start = pose_from(s.machine->position, s.machine->rpy);
   m.q0.assign(mc.joints.size(), 0.0);
   std::vector<std::pair<LinkPoint, LinkPoint>> pairs;
   for (const Loop& l : m.loops) pairs.emplace_back(l.a, l.b);
@@ -192,7 +193,7 @@ Model compile(const scene::SceneSpec& s) {
     // Why 1 mm: a loop open at the start is pulled shut by the solver in one violent step.
     if (gap > 1e-3)
       throw InputError(
-          s.machine.loops[i].where,
+          s.machine->loops[i].where,
           fmt::format("loop '{}' is open by {:.2f} mm in the URDF's zero configuration: "
                       "its two points must coincide at the start",
                       l.name, gap * 1e3));
@@ -200,6 +201,34 @@ Model compile(const scene::SceneSpec& s) {
   std::vector<double> known_qdot(mc.joints.size(), 0.0);
   for (const Drive& d : m.drives) known_qdot[d.joint] = d.speed;
   m.qdot0 = loop_consistent_velocities(mc, m.q0, pairs, driven, known_qdot);
+}
+
+}  // namespace
+
+Model compile(const scene::SceneSpec& s) {
+  Model m;
+  m.scene = s;
+  if (s.machine) compile_machine(m, s);
+  if (s.bed) m.bed = compile_bed(*s.bed, s.gravity);
+  if (m.bed && m.has_machine()) {
+    // Bullet steps every `coupling` DEM steps.
+    m.scene.time.mbd_dt = s.time.coupling * m.bed->dem->dt();
+    for (const scene::ContactSpec& c : s.machine->contacts) {
+      CoupledLink cl;
+      cl.link = link_or_fail(m.machine, c.link, c.where);
+      cl.material = -1;
+      for (std::size_t i = 0; i < s.bed->materials.size(); ++i)
+        if (s.bed->materials[i].name == c.material) cl.material = static_cast<int>(i);
+      if (cl.material < 0)
+        throw InputError(c.material_where, fmt::format("material '{}' is not in bed.materials", c.material));
+      bool has_mesh = false;
+      for (const Geometry& g : m.machine.links[static_cast<std::size_t>(cl.link)].collision)
+        has_mesh = has_mesh || g.kind == Geometry::Kind::kMesh;
+      if (!has_mesh)
+        throw InputError(c.where, fmt::format("link '{}' has no collision mesh to touch the bed with", c.link));
+      m.coupled.push_back(cl);
+    }
+  }
   return m;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/bed_model.h"
 #include "model/kinematics.h"
 #include "model/machine.h"
 #include "scene/spec.h"
@@ -31,6 +32,12 @@ struct Loop {
   LinkPoint a, b;
 };
 
+// A link whose meshes are a DEM wall of bed material `material`.
+struct CoupledLink {
+  int link = -1;      // index into Machine::links
+  int material = -1;  // index into the bed's materials
+};
+
 struct Model {
   scene::SceneSpec scene;
   Machine machine;
@@ -42,7 +49,15 @@ struct Model {
   std::vector<double> qdot0;           // joint velocities at t = 0, loop-consistent
   std::vector<double> loop_gap0;       // m, each loop's gap at t = 0
 
-  long mbd_steps() const;  // steps to reach scene.time.end
+  std::optional<BedModel> bed;
+  std::vector<CoupledLink> coupled;  // the granular bed, when the scene has one
+
+  bool has_machine() const { return scene.machine.has_value(); }
+  long mbd_steps() const;
+  // The finest step: the DEM's when there is a bed, else Bullet's (s), and how many of them
+  // reach scene.time.end.
+  double base_dt() const;
+  long base_steps() const;  // steps to reach scene.time.end
 };
 
 // Checks every name and unit the scene gives against the machine and builds the Model;

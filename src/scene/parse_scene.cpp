@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "scene/reader.h"
+#include "scene/parse_bed.h"
 #include "scene/spec.h"
 
 namespace tilth::scene {
@@ -14,7 +14,10 @@ constexpr int kFormatVersion = 1;
 TimeSpec read_time(Reader r) {
   TimeSpec t;
   t.end = r.quantity("end", dim::kTime, Range::positive());
-  t.mbd_dt = r.quantity_or("mbd_dt", dim::kTime, t.mbd_dt, Range::between(1e-7, 0.05));
+  t.mbd_dt_given = r.has("mbd_dt");
+  t.mbd_dt = r.quantity_or("mbd_dt", dim::kTime, t.mbd_dt, Range::between(1e-8, 0.05));
+  t.coupling_where = r.has("coupling") ? r.where("coupling") : r.where();
+  t.coupling = r.integer_or("coupling", t.coupling, 1, 10000);
   t.solver_iterations = r.integer_or("solver_iterations", t.solver_iterations, 1, 10000);
   t.loop_erp = r.quantity_or("loop_erp", dim::kNone, t.loop_erp, Range::between(0.0, 1.0));
   r.finish();
@@ -108,6 +111,11 @@ MachineSpec read_machine(Reader r) {
   for (auto& [name, dr] : r.named_maps("drives")) m.drives.push_back(read_drive(name, dr));
   for (auto& [name, jr] : r.named_maps("joints")) m.joints.push_back(read_joint(name, jr));
   for (auto& [name, lr] : r.named_maps("loops")) m.loops.push_back(read_loop(name, lr));
+  for (auto& [name, cr] : r.named_maps("contacts")) {
+    ContactSpec c{name, cr.where(), cr.string("material"), cr.where("material")};
+    cr.finish();
+    m.contacts.push_back(c);
+  }
   m.hitch = read_hitch(r.map("hitch", false));
   r.finish();
   return m;
@@ -168,7 +176,16 @@ SceneSpec parse_scene(const Document& doc) {
   root.map("params", false);  // read by the Document
   s.gravity = root.vec3_or("gravity", dim::kAcceleration, s.gravity);
   s.time = read_time(root.map("time"));
-  s.machine = read_machine(root.map("machine"));
+  if (auto mr = root.optional_map("machine")) s.machine = read_machine(*mr);
+  if (auto br = root.optional_map("bed")) s.bed = read_bed(*br, doc.folder());
+  if (!s.machine && !s.bed)
+    throw InputError(root.where(), "a scene needs a machine:, a bed:, or both");
+  if (s.bed && s.machine && s.time.mbd_dt_given)
+    throw InputError(root.map("time").where("mbd_dt"),
+                     "with a bed, Bullet steps every time.coupling DEM steps: give time.coupling, "
+                     "not time.mbd_dt");
+  if (s.machine && !s.machine->contacts.empty() && !s.bed)
+    throw InputError(root.map("machine").where("contacts"), "machine.contacts needs a bed: section");
   if (auto g = root.optional_map("ground")) s.ground = read_ground(*g);
   Reader out = root.map("output", false);
   s.output.log_every =
@@ -176,7 +193,7 @@ SceneSpec parse_scene(const Document& doc) {
   if (auto frames = out.optional_map("frames")) s.output.frames = read_frames(*frames);
   out.finish();
   root.finish();
-  if (s.output.log_every < s.time.mbd_dt)
+  if (s.machine && s.output.log_every < s.time.mbd_dt)
     throw InputError(out.where("log_every"),
                      fmt::format("output.log_every ({:g} s) is shorter than time.mbd_dt ({:g} s)",
                                  s.output.log_every, s.time.mbd_dt));

@@ -10,13 +10,17 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "core/vec.h"
+#include "scene/bed_spec.h"
 #include "scene/document.h"
 
 namespace tilth::scene {
 
 struct TimeSpec {
   double end = 0.0;            // s, simulated time
-  double mbd_dt = 1e-3;        // s, Bullet step
+  double mbd_dt = 1e-3;        // s, Bullet step (with a bed: coupling * bed dt)
+  bool mbd_dt_given = false;   // the scene wrote time.mbd_dt
+  int coupling = 1;            // DEM steps per Bullet step, when there is a bed
+  SourceLocation coupling_where;
   int solver_iterations = 50;  // Bullet multibody constraint solver iterations
   double loop_erp = 0.2;       // 1, loop-closure error reduction per step
 };
@@ -66,6 +70,14 @@ struct HitchSpec {
   double max_vertical = 1e6;     // N, the hitch's holding limit (held)
 };
 
+// A link whose collision meshes touch the bed, and the bed material they are made of.
+struct ContactSpec {
+  std::string link;
+  SourceLocation where;
+  std::string material;
+  SourceLocation material_where;
+};
+
 struct MachineSpec {
   std::string urdf;  // resolved path
   SourceLocation urdf_where;
@@ -74,6 +86,7 @@ struct MachineSpec {
   std::vector<DriveSpec> drives;
   std::vector<JointSpec> joints;
   std::vector<LoopSpec> loops;
+  std::vector<ContactSpec> contacts;
   HitchSpec hitch;
 };
 
@@ -110,7 +123,8 @@ struct SceneSpec {
   YAML::Node settings;  // the whole tree after overrides, for summary.json
   Vec3 gravity{0.0, 0.0, -9.81};
   TimeSpec time;
-  MachineSpec machine;
+  std::optional<MachineSpec> machine;  // absent: a bed without a machine
+  std::optional<BedSpec> bed;          // absent: a machine without soil
   std::optional<GroundSpec> ground;
   OutputSpec output;
 };

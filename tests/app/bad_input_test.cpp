@@ -363,7 +363,7 @@ TEST(BadInputBase, ValidSceneChecksClean) {
   ASSERT_TRUE(o.exited) << "signal " << o.signal;
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("param     crank_speed = 180 rpm"), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("time      end 0.05 s, mbd_dt 0.001 s: 50 steps"), std::string::npos)
+  EXPECT_NE(o.out.find("time      end 0.05 s: 50 steps of 0.001 s"), std::string::npos)
       << o.out;
   EXPECT_NE(o.out.find("\nok\n"), std::string::npos) << o.out;
 }
@@ -379,7 +379,7 @@ TEST(BadInputBase, ValidOverridesAreApplied) {
       << o.out;
   // 90 r/min = 3 pi rad/s = 9.42478 rad/s.
   EXPECT_NE(o.out.find("at 9.42478 rad/s"), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("end 0.02 s, mbd_dt 0.001 s: 20 steps"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("end 0.02 s: 20 steps of 0.001 s"), std::string::npos) << o.out;
 }
 
 TEST(BadInputBase, VersionAndHelpExitZero) {

@@ -1,0 +1,134 @@
+#include "couple/bed_source.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "dem/bed.h"
+#include "post/json.h"
+
+namespace tilth::couple {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return {};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Mean height of the particle tops in the upper layer: the bed's surface.
+double surface_height(const dem::State& s) {
+  if (s.n == 0) return 0.0;
+  std::vector<double> top(s.n);
+  for (std::size_t i = 0; i < s.n; ++i) top[i] = s.z[i] + s.radius[i];
+  // Why the 99th percentile: a few particles resting on top must not set the surface.
+  std::size_t k = s.n - 1 - s.n / 100;
+  std::nth_element(top.begin(), top.begin() + static_cast<long>(k), top.end());
+  return top[k];
+}
+
+void measure(const model::BedModel& bed, const dem::State& s, BedReport& r) {
+  r.particles = s.n;
+  r.surface = surface_height(s);
+  r.bytes = s.bytes();
+  const scene::BedSpec& b = bed.spec;
+  double cube = b.fill ? b.fill->cube : 0.3;
+  dem::Box region{b.bin_lo, Vec3(b.bin_hi.x(), b.bin_hi.y(), r.surface)};
+  dem::DensityCubes d = dem::bulk_density_cubes(s, region, cube);
+  r.cubes = d.values.size();
+  r.bulk_density = d.mean;
+  r.bulk_density_min = d.min;
+  r.bulk_density_max = d.max;
+  if (s.n > 0) r.particle_density = s.mass[0] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.radius[0], 3));
+}
+
+}  // namespace
+
+std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r,
+                                        const std::function<void(const std::string&)>& progress) {
+  auto t0 = std::chrono::steady_clock::now();
+  const scene::BedSpec& b = bed.spec;
+  const scene::FillSpec& f = *b.fill;
+  const dem::Model& model = *bed.dem;
+  auto state = std::make_unique<dem::State>();
+  const dem::LatticeFill lf = model::lattice_fill(bed);
+  dem::fill_lattice(*state, lf);
+  if (progress) progress(fmt::format("bed: {} spheres on a lattice; settling", state->n));
+  const auto max_steps = static_cast<std::uint64_t>(std::ceil(f.settle_time / model.dt()));
+  dem::SettleResult sr = dem::settle(model, *state, f.settle_energy, max_steps);
+  r.settle_time = static_cast<double>(sr.steps) * model.dt();
+  if (f.bulk_density) {
+    // SPEC M1: the bulk density is reached by adjusting the particle density, checked in
+    // cubes; the bed then settles again under its new weight.
+    BedReport first;
+    measure(bed, *state, first);
+    if (first.bulk_density <= 0.0)
+      throw InputError(b.where, fmt::format("bed.fill.cube ({:g} m) does not fit in the settled bed "
+                                            "({:g} m deep): no cube to measure the bulk density in",
+                                            f.cube, first.surface - b.bin_lo.z()));
+    double rho = dem::adjusted_particle_density(lf.density, first.bulk_density, *f.bulk_density);
+    dem::set_particle_density(*state, rho);
+    if (progress) progress(fmt::format("bed: bulk density {:.1f} kg/m^3, particle density set to {:.1f} kg/m^3",
+                                       first.bulk_density, rho));
+    dem::SettleResult again = dem::settle(model, *state, f.settle_energy, max_steps);
+    r.settle_time += static_cast<double>(again.steps) * model.dt();
+    sr.settled = again.settled;
+    sr.kinetic_energy = again.kinetic_energy;
+  }
+  r.settled = sr.settled;
+  r.kinetic_energy = sr.kinetic_energy;
+  measure(bed, *state, r);
+  // The run starts its clock at zero on the settled bed.
+  state->time = 0.0;
+  state->steps = 0;
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return state;
+}
+
+bool saved_bed_usable(const model::BedModel& bed) {
+  const std::string& file = bed.spec.file;
+  if (file.empty() || !std::filesystem::exists(file)) return false;
+  return !bed.spec.fill || read_text(file + ".recipe") == bed.recipe;
+}
+
+std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, BedReport& r,
+                                       const std::function<void(const std::string&)>& progress) {
+  const std::string& file = bed.spec.file;
+  const std::string recipe_file = file + ".recipe";
+  if (!force && !file.empty() && std::filesystem::exists(file)) {
+    // A bed without a fill is whatever the file holds; one with a fill must match its recipe.
+    if (saved_bed_usable(bed)) {
+      auto t0 = std::chrono::steady_clock::now();
+      auto state = std::make_unique<dem::State>(dem::load_bed(file));
+      r.reused = true;
+      measure(bed, *state, r);
+      r.settled = true;
+      r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (progress) progress(fmt::format("bed: {} particles from {}", state->n, file));
+      return state;
+    }
+    if (progress) progress(fmt::format("bed: {} was made by another recipe; preparing anew", file));
+  }
+  if (!bed.spec.fill)
+    throw InputError(bed.spec.where, fmt::format("bed file '{}' does not exist and there is no fill: to make it", file));
+  auto state = prepare_bed(bed, r, progress);
+  if (!file.empty()) {
+    std::filesystem::path dir = std::filesystem::path(file).parent_path();
+    if (!dir.empty()) std::filesystem::create_directories(dir);
+    // The recipe goes last: a run killed while saving leaves no recipe, so no reuse.
+    std::filesystem::remove(recipe_file);
+    dem::save_bed(*state, file);
+    post::write_atomically(recipe_file, bed.recipe);
+    if (progress) progress(fmt::format("bed: saved to {}", file));
+  }
+  return state;
+}
+
+}  // namespace tilth::couple

@@ -1,0 +1,42 @@
+// Where a run's settled bed comes from: the saved bed file when its recipe matches the
+// scene's, otherwise prepared now (lattice fill, settling, bulk-density adjustment) and
+// saved for the next run. Bed preparation is paid once (SPEC, "Across all machines").
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "dem/state.h"
+#include "model/bed_model.h"
+
+namespace tilth::couple {
+
+// What preparation did and measured (for the log and summary.json).
+struct BedReport {
+  bool reused = false;            // loaded from the bed file
+  std::size_t particles = 0;
+  double settle_time = 0.0;       // s simulated while settling
+  double wall_time = 0.0;         // s spent preparing (or loading)
+  bool settled = false;           // kinetic energy fell below the bound
+  double kinetic_energy = 0.0;    // J, at the end
+  double surface = 0.0;           // m, mean height of the top particles
+  double particle_density = 0.0;  // kg/m^3, after adjustment
+  double bulk_density = 0.0;      // kg/m^3, mean over the measuring cubes
+  double bulk_density_min = 0.0, bulk_density_max = 0.0;
+  std::size_t cubes = 0;
+  std::size_t bytes = 0;          // memory of the state
+};
+
+// True when the bed file exists and was made by this recipe (or the bed has no fill).
+bool saved_bed_usable(const model::BedModel& bed);
+
+// `force`: prepare even when a matching bed file exists. `progress` gets a line now and then.
+std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, BedReport& report,
+                                       const std::function<void(const std::string&)>& progress = {});
+
+// Fill, settle and adjust as the bed's fill says (no files).
+std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& report,
+                                        const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace tilth::couple

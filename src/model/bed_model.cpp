@@ -1,0 +1,123 @@
+#include "model/bed_model.h"
+
+#include <fmt/format.h>
+
+#include "dem/bed.h"
+
+namespace tilth::model {
+
+namespace {
+
+int material_or_fail(const scene::BedSpec& b, const std::string& name, const SourceLocation& where) {
+  for (std::size_t i = 0; i < b.materials.size(); ++i)
+    if (b.materials[i].name == name) return static_cast<int>(i);
+  std::string names;
+  for (const auto& m : b.materials) names += (names.empty() ? "" : ", ") + m.name;
+  throw InputError(where, fmt::format("material '{}' is not in bed.materials ({})", name, names));
+}
+
+}  // namespace
+
+dem::LatticeFill lattice_fill(const BedModel& bm) {
+  const scene::BedSpec& b = bm.spec;
+  const int material = bm.fill_material;
+  const scene::FillSpec& f = *b.fill;
+  dem::LatticeFill lf;
+  lf.region.lo = b.bin_lo;
+  lf.region.hi = Vec3(b.bin_hi.x(), b.bin_hi.y(), b.bin_lo.z() + f.height);
+  lf.radius = f.radius;
+  lf.radius_spread = f.radius_spread;
+  lf.pitch_factor = f.pitch_factor;
+  lf.jitter = f.jitter;
+  lf.density = b.materials[material].density;
+  lf.material = material;
+  lf.seed = f.seed;
+  return lf;
+}
+
+BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
+  BedModel bm;
+  bm.spec = b;
+  dem::ModelSpec ms;
+  for (const scene::MaterialSpec& m : b.materials)
+    ms.materials.push_back({m.name, m.density, m.shear_modulus, m.poisson});
+  const int wall = material_or_fail(b, b.wall_material, b.wall_where);
+  if (b.fill) bm.fill_material = material_or_fail(b, b.fill->material, b.fill->material_where);
+
+  // Pairs: each unordered pair once; pairs no particle can take part in (wall-wall) may be
+  // left out and get a neutral entry, every other missing pair is an error.
+  const int nm = static_cast<int>(b.materials.size());
+  std::vector<const scene::PairSpec*> table(static_cast<std::size_t>(nm * nm), nullptr);
+  for (const scene::PairSpec& p : b.pairs) {
+    int a = material_or_fail(b, p.a, p.where), c = material_or_fail(b, p.b, p.where);
+    auto& slot = table[static_cast<std::size_t>(std::min(a, c) * nm + std::max(a, c))];
+    if (slot) throw InputError(p.where, fmt::format("pair {}-{} is given twice", p.a, p.b));
+    slot = &p;
+    ms.pairs.push_back({a, c, {p.restitution, p.friction, p.rolling_friction}});
+  }
+  std::vector<bool> in_particles(static_cast<std::size_t>(nm), false);
+  if (bm.fill_material >= 0) in_particles[static_cast<std::size_t>(bm.fill_material)] = true;
+  for (int a = 0; a < nm; ++a)
+    for (int c = a; c < nm; ++c) {
+      if (table[static_cast<std::size_t>(a * nm + c)]) continue;
+      if (in_particles[static_cast<std::size_t>(a)] || in_particles[static_cast<std::size_t>(c)])
+        throw InputError(b.where, fmt::format("bed.pairs: pair {}-{} is missing (particles of '{}' can touch '{}')",
+                                              b.materials[a].name, b.materials[c].name,
+                                              in_particles[static_cast<std::size_t>(a)] ? b.materials[a].name
+                                                                                        : b.materials[c].name,
+                                              in_particles[static_cast<std::size_t>(a)] ? b.materials[c].name
+                                                                                        : b.materials[a].name));
+      ms.pairs.push_back({a, c, {}});
+    }
+
+  ms.gravity = gravity;
+  ms.rolling = b.rolling == "none" ? dem::RollingModel::kNone : dem::RollingModel::kConstantTorque;
+  const double fill_top = b.fill ? b.bin_lo.z() + b.fill->height : b.bin_hi.z();
+  // Why the margins: particles thrown above the bin or past its ends are lost, not tracked.
+  ms.domain.lo = b.bin_lo - Vec3(0.0, 0.0, 0.05);
+  ms.domain.hi = Vec3(b.bin_hi.x(), b.bin_hi.y(), std::max(b.bin_hi.z(), fill_top) + 1.0);
+  dem::Box bin{b.bin_lo, Vec3(b.bin_hi.x(), b.bin_hi.y(), ms.domain.hi.z())};
+  dem::add_box_walls(ms, bin, wall, false);
+
+  if (b.fill) {
+    bm.kinds.push_back({bm.fill_material, b.fill->radius * (1.0 - b.fill->radius_spread)});
+    bm.fill_count = dem::lattice_count(lattice_fill(bm));
+  }
+  // dt: given, or a fraction of the Rayleigh time of the softest smallest particle.
+  ms.dt = b.dt.value_or(1.0);
+  {
+    dem::Model probe(ms);
+    bm.step = dem::estimate_time_step(probe, bm.kinds);
+  }
+  bm.dt_auto = !b.dt;
+  if (bm.dt_auto) {
+    if (bm.kinds.empty())
+      throw InputError(b.dt_where, "dt: auto needs the particle sizes: give bed.fill, or a dt");
+    ms.dt = bm.step.auto_dt;
+  } else if (!bm.kinds.empty() && ms.dt > ms.dt_safety * bm.step.stable_dt) {
+    throw InputError(b.dt_where, fmt::format("bed.dt = {:g} s is above the stable limit {:g} s ({})", ms.dt,
+                                             bm.step.stable_dt, bm.step.describe()));
+  }
+  bm.dem = std::make_shared<const dem::Model>(ms);
+
+  // The recipe: everything that decides the settled bed, in a stable text form.
+  std::string r = fmt::format("tilth bed recipe 1\ngravity {:.17g} {:.17g} {:.17g}\ndt {:.17g}\nrolling {}\n",
+                              gravity.x(), gravity.y(), gravity.z(), ms.dt, b.rolling);
+  for (const auto& m : b.materials)
+    r += fmt::format("material {} {:.17g} {:.17g} {:.17g}\n", m.name, m.density, m.shear_modulus, m.poisson);
+  for (const auto& p : b.pairs)
+    r += fmt::format("pair {}-{} {:.17g} {:.17g} {:.17g}\n", p.a, p.b, p.restitution, p.friction, p.rolling_friction);
+  r += fmt::format("bin {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {}\n", b.bin_lo.x(), b.bin_lo.y(),
+                   b.bin_lo.z(), b.bin_hi.x(), b.bin_hi.y(), b.bin_hi.z(), b.wall_material);
+  if (b.fill) {
+    const scene::FillSpec& f = *b.fill;
+    r += fmt::format("fill {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {:.17g} {}\n", f.material,
+                     f.radius, f.radius_spread, f.height, f.pitch_factor, f.jitter,
+                     f.bulk_density ? fmt::format("{:.17g}", *f.bulk_density) : "none", f.cube, f.settle_energy,
+                     f.settle_time, f.seed);
+  }
+  bm.recipe = r;
+  return bm;
+}
+
+}  // namespace tilth::model

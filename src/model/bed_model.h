@@ -1,0 +1,37 @@
+// The bed half of the Model: the scene's bed section compiled into a dem::Model (materials,
+// pair table, bin walls, time step) plus the recipe that makes and names a settled bed.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/vec.h"
+#include "dem/bed.h"
+#include "dem/model.h"
+#include "dem/timestep.h"
+#include "scene/bed_spec.h"
+
+namespace tilth::model {
+
+struct BedModel {
+  scene::BedSpec spec;
+  std::shared_ptr<const dem::Model> dem;    // const for the whole run
+  std::vector<dem::ParticleKind> kinds;     // what the fill makes (for the step estimate)
+  dem::StepEstimate step;                   // Rayleigh and Hertz estimates, chosen dt
+  bool dt_auto = false;
+  int fill_material = -1;                   // index into dem->materials()
+  std::size_t fill_count = 0;               // spheres the lattice fill makes
+  // Everything that decides the settled bed, as text: a saved bed is reused only when its
+  // recipe is the same.
+  std::string recipe;
+};
+
+// The lattice the fill makes (region, radii, density, seed).
+dem::LatticeFill lattice_fill(const BedModel& bed);
+
+// Checks names against the material table and the time step against its stable limit;
+// throws InputError pointing into the scene.
+BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity);
+
+}  // namespace tilth::model

@@ -1,0 +1,64 @@
+// BedSpec: the granular bed a scene asks for (materials, pair table, soil bin, how it is
+// filled and settled, where the settled bed is kept), as plain SI structs.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/vec.h"
+
+namespace tilth::scene {
+
+struct MaterialSpec {
+  std::string name;
+  SourceLocation where;
+  double density = 0.0;        // kg/m^3
+  double shear_modulus = 0.0;  // Pa
+  double poisson = 0.0;        // 1
+};
+
+// Interaction of two materials, written "a-b" in the scene.
+struct PairSpec {
+  std::string a, b;
+  SourceLocation where;
+  double restitution = 0.5;       // 1
+  double friction = 0.5;          // 1
+  double rolling_friction = 0.0;  // 1
+};
+
+// Spheres on a jittered lattice in the bin, settled under gravity, then (optionally) the
+// particle density scaled so the bulk density measured in cubes hits the target (SPEC M1).
+struct FillSpec {
+  std::string material;
+  SourceLocation material_where;
+  double radius = 0.01;                 // m
+  double radius_spread = 0.0;           // 1, radii uniform in r (1 +/- spread)
+  double height = 0.0;                  // m above the bin floor the lattice reaches
+  double pitch_factor = 2.1;            // 1, lattice pitch / r_max
+  double jitter = 0.04;                 // 1, of the radius
+  std::optional<double> bulk_density;   // kg/m^3, target
+  double cube = 0.3;                    // m, edge of the measuring cubes
+  double settle_energy = 1e-7;          // J per particle: settled below this
+  double settle_time = 3.0;             // s, longest settling allowed
+  std::uint64_t seed = 1;
+};
+
+struct BedSpec {
+  SourceLocation where;
+  std::vector<MaterialSpec> materials;
+  std::vector<PairSpec> pairs;
+  std::string rolling = "constant_torque";  // or "none"
+  std::optional<double> dt;                 // s; empty: auto
+  SourceLocation dt_where;
+  Vec3 bin_lo = Vec3::Zero();               // m, inner corner of the soil bin
+  Vec3 bin_hi = Vec3::Zero();               // m
+  std::string wall_material;
+  SourceLocation wall_where;
+  std::optional<FillSpec> fill;
+  std::string file;                         // where the settled bed is kept ("" = nowhere)
+};
+
+}  // namespace tilth::scene

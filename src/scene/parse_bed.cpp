@@ -1,0 +1,99 @@
+// bed: section of a scene -> BedSpec (materials, pairs, bin, fill, bed file).
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "scene/parse_bed.h"
+#include "scene/spec.h"
+
+namespace tilth::scene {
+
+namespace {
+
+MaterialSpec read_material(const std::string& name, Reader r) {
+  MaterialSpec m;
+  m.name = name;
+  m.where = r.where();
+  if (name.empty() || name.find('-') != std::string::npos)
+    r.fail("", "material names must be non-empty and without '-' (pairs are written a-b)");
+  m.density = r.quantity("density", dim::kDensity, Range::positive());
+  m.shear_modulus = r.quantity("shear_modulus", dim::kPressure, Range::positive());
+  m.poisson = r.quantity("poisson", dim::kNone, Range::between(0.0, 0.5));
+  r.finish();
+  return m;
+}
+
+PairSpec read_pair(const std::string& name, Reader r) {
+  PairSpec p;
+  p.where = r.where();
+  std::size_t dash = name.find('-');
+  if (dash == std::string::npos || dash == 0 || dash + 1 == name.size() ||
+      name.find('-', dash + 1) != std::string::npos)
+    r.fail("", fmt::format("'{}': a pair is named 'material-material', e.g. soil-steel", name));
+  p.a = name.substr(0, dash);
+  p.b = name.substr(dash + 1);
+  // Restitution 0 would make beta = -1 (ln 0): the damping formula needs e > 0.
+  p.restitution = r.quantity("restitution", dim::kNone, {0.0, 1.0, true});
+  p.friction = r.quantity("friction", dim::kNone, Range::between(0.0, 10.0));
+  p.rolling_friction = r.quantity_or("rolling_friction", dim::kNone, 0.0, Range::between(0.0, 10.0));
+  r.finish();
+  return p;
+}
+
+FillSpec read_fill(Reader r, double bin_height) {
+  FillSpec f;
+  f.material = r.string("material");
+  f.material_where = r.where("material");
+  f.radius = r.quantity("radius", dim::kLength, Range::positive());
+  f.radius_spread = r.quantity_or("radius_spread", dim::kNone, f.radius_spread, Range::between(0.0, 0.5));
+  f.height = r.quantity_or("height", dim::kLength, bin_height, Range::positive());
+  f.pitch_factor = r.quantity_or("pitch_factor", dim::kNone, f.pitch_factor, Range::between(2.0, 10.0));
+  f.jitter = r.quantity_or("jitter", dim::kNone, f.jitter, Range::between(0.0, 0.2));
+  if (2.0 * (1.0 + f.radius_spread) + 2.0 * f.jitter > f.pitch_factor * (1.0 + f.radius_spread))
+    r.fail("jitter", "spheres would overlap on the lattice: lower jitter or radius_spread, or raise pitch_factor");
+  if (r.has("bulk_density")) f.bulk_density = r.quantity("bulk_density", dim::kDensity, Range::positive());
+  f.cube = r.quantity_or("cube", dim::kLength, f.cube, Range::positive());
+  if (auto s = r.optional_map("settle")) {
+    f.settle_energy = s->quantity_or("energy_per_particle", dim::kTorque, f.settle_energy, Range::positive());
+    f.settle_time = s->quantity_or("max_time", dim::kTime, f.settle_time, Range::positive());
+    s->finish();
+  }
+  f.seed = static_cast<std::uint64_t>(r.integer_or("seed", 1, 0, 2147483647));
+  r.finish();
+  return f;
+}
+
+}  // namespace
+
+BedSpec read_bed(Reader r, const std::string& scene_folder) {
+  BedSpec b;
+  b.where = r.where();
+  for (auto& [name, mr] : r.named_maps("materials")) b.materials.push_back(read_material(name, mr));
+  if (b.materials.empty()) r.fail("materials", "a bed needs at least one material");
+  for (auto& [name, pr] : r.named_maps("pairs")) b.pairs.push_back(read_pair(name, pr));
+  b.rolling = r.choice("rolling", {"constant_torque", "none"}, b.rolling);
+  if (r.has("dt")) {
+    b.dt_where = r.where("dt");
+    if (r.string("dt") != "auto") b.dt = r.quantity("dt", dim::kTime, Range::positive());
+  }
+  Reader bin = r.map("bin");
+  b.bin_lo = bin.vec3_or("origin", dim::kLength, Vec3::Zero());
+  Vec3 size = bin.vec3("size", dim::kLength);
+  if ((size.array() <= 0.0).any()) bin.fail("size", "every edge of the bin must be positive");
+  b.bin_hi = b.bin_lo + size;
+  b.wall_material = bin.string("material");
+  b.wall_where = bin.where("material");
+  bin.finish();
+  if (auto fr = r.optional_map("fill")) b.fill = read_fill(*fr, size.z());
+  if (r.has("file")) {
+    std::filesystem::path p(r.string("file"));
+    if (p.is_relative()) p = std::filesystem::path(scene_folder) / p;
+    b.file = p.lexically_normal().string();
+  }
+  r.finish();
+  if (!b.fill && b.file.empty())
+    r.fail("fill", "a bed needs a fill: (how to make it) or a file: (a bed saved before)");
+  return b;
+}
+
+}  // namespace tilth::scene
