@@ -100,32 +100,12 @@ void restore_history(State& s) {
   }
 }
 
-// Drops particles outside the domain, keeping the order of the rest.
+// Drops particles outside the domain (counted as removed), keeping the order of the rest.
 void remove_outside(const Model& model, State& s) {
   const Box& d = model.domain();
-  std::size_t w = 0;
-  for (std::size_t i = 0; i < s.n; ++i) {
-    if (!d.contains(s.x[i], s.y[i], s.z[i])) {
-      ++s.removed;
-      s.removed_mass += s.mass[i];
-      continue;
-    }
-    if (w != i) {
-      for (auto* v : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz, &s.fx, &s.fy,
-                      &s.fz, &s.tx, &s.ty, &s.tz, &s.radius, &s.mass, &s.inertia})
-        (*v)[w] = (*v)[i];
-      s.material[w] = s.material[i];
-      s.id[w] = s.id[i];
-    }
-    ++w;
-  }
-  if (w == s.n) return;
-  s.n = w;
-  for (auto* v : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz,
-                  &s.tx, &s.ty, &s.tz, &s.radius, &s.mass, &s.inertia})
-    v->resize(w);
-  s.material.resize(w);
-  s.id.resize(w);
+  const std::size_t before = s.n;
+  s.removed_mass += s.remove_where([&](std::size_t i) { return !d.contains(s.x[i], s.y[i], s.z[i]); });
+  s.removed += before - s.n;
 }
 
 }  // namespace

@@ -72,6 +72,11 @@ struct State {
   std::uint32_t add_sphere(const Vec3& pos, double r, double density, int material,
                            const Vec3& vel = Vec3::Zero(), const Vec3& omega = Vec3::Zero());
   void reserve(std::size_t count);
+  // Drops the particles for which `drop(index)` is true, keeping the order of the rest;
+  // returns their mass (kg). The caller decides what the removal means (left the domain,
+  // struck off a bed); the neighbour list is rebuilt at the next step.
+  template <class Pred>
+  double remove_where(Pred drop);
   // Bytes held by every array of the state (capacity), for the memory figure.
   std::size_t bytes() const;
   double kinetic_energy() const;  // J, translational + rotational
@@ -79,5 +84,33 @@ struct State {
 };
 
 inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+template <class Pred>
+double State::remove_where(Pred drop) {
+  std::size_t w = 0;
+  double mass_dropped = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (drop(i)) {
+      mass_dropped += mass[i];
+      continue;
+    }
+    if (w != i) {
+      for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass,
+                      &inertia})
+        (*v)[w] = (*v)[i];
+      material[w] = material[i];
+      id[w] = id[i];
+    }
+    ++w;
+  }
+  if (w == n) return 0.0;
+  n = w;
+  nl.valid = false;
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass, &inertia})
+    v->resize(w);
+  material.resize(w);
+  id.resize(w);
+  return mass_dropped;
+}
 
 }  // namespace tilth::dem

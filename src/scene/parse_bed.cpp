@@ -55,7 +55,8 @@ FillSpec read_fill(Reader r, double bin_height) {
   f.cube = r.quantity_or("cube", dim::kLength, f.cube, Range::positive());
   if (auto s = r.optional_map("settle")) {
     f.settle_energy = s->quantity_or("energy_per_particle", dim::kTorque, f.settle_energy, Range::positive());
-    f.settle_time = s->quantity_or("max_time", dim::kTime, f.settle_time, Range::positive());
+    // max_time 0: no settling (the run itself starts from the loose lattice).
+    f.settle_time = s->quantity_or("max_time", dim::kTime, f.settle_time, Range::non_negative());
     s->finish();
   }
   f.seed = static_cast<std::uint64_t>(r.integer_or("seed", 1, 0, 2147483647));

@@ -14,7 +14,7 @@
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
-build="${TILTH_PEER_BUILD:-/work/main/build-peer}"
+build="${TILTH_PEER_BUILD:-$repo/build}"
 np=2
 dir=""
 skin=0.15
