@@ -36,7 +36,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 model::Model load(const RunOptions& opt) {
   std::vector<scene::Override> overrides = opt.overrides;
@@ -47,40 +49,48 @@ model::Model load(const RunOptions& opt) {
 
 const char* joint_type(const model::Joint& j) {
   switch (j.type) {
-    case model::Joint::Type::kRevolute: return "revolute";
-    case model::Joint::Type::kContinuous: return "continuous";
-    case model::Joint::Type::kPrismatic: return "prismatic";
-    case model::Joint::Type::kFixed: return "fixed";
+    case model::Joint::Type::kRevolute:
+      return "revolute";
+    case model::Joint::Type::kContinuous:
+      return "continuous";
+    case model::Joint::Type::kPrismatic:
+      return "prismatic";
+    case model::Joint::Type::kFixed:
+      return "fixed";
   }
   return "?";
 }
 
 void print_machine(const model::Model& m) {
   const model::Machine& mc = m.machine;
-  fmt::print("machine   {} from {}: {} links, {:.3f} kg\n", mc.name, mc.urdf, mc.links.size(), mc.total_mass());
+  fmt::print("machine   {} from {}: {} links, {:.3f} kg\n", mc.name, mc.urdf, mc.links.size(),
+             mc.total_mass());
   for (const model::Link& l : mc.links)
-    fmt::print("  link    {:<16} {:9.4f} kg  {} collision shapes\n", l.name, l.mass, l.collision.size());
+    fmt::print("  link    {:<16} {:9.4f} kg  {} collision shapes\n", l.name, l.mass,
+               l.collision.size());
   for (const model::Joint& j : mc.joints)
     fmt::print("  joint   {:<16} {:<10} {} -> {}\n", j.name, joint_type(j), mc.links[j.parent].name,
                mc.links[j.child].name);
   for (const model::Drive& d : m.drives)
-    fmt::print("  drive   {:<16} joint {} at {:g} {} (limit {:g} {})\n", d.name, mc.joints[d.joint].name, d.speed,
-               mc.joints[d.joint].is_angular() ? "rad/s" : "m/s", d.max_effort,
-               mc.joints[d.joint].is_angular() ? "N*m" : "N");
+    fmt::print("  drive   {:<16} joint {} at {:g} {} (limit {:g} {})\n", d.name,
+               mc.joints[d.joint].name, d.speed, mc.joints[d.joint].is_angular() ? "rad/s" : "m/s",
+               d.max_effort, mc.joints[d.joint].is_angular() ? "N*m" : "N");
   for (std::size_t i = 0; i < m.loops.size(); ++i) {
     const model::Loop& l = m.loops[i];
-    fmt::print("  loop    {:<16} {} <-> {} (gap at start {:.3g} mm)\n", l.name, mc.links[l.a.link].name,
-               mc.links[l.b.link].name, m.loop_gap0[i] * 1e3);
+    fmt::print("  loop    {:<16} {} <-> {} (gap at start {:.3g} mm)\n", l.name,
+               mc.links[l.a.link].name, mc.links[l.b.link].name, m.loop_gap0[i] * 1e3);
   }
   for (const model::CoupledLink& c : m.coupled)
     fmt::print("  contact {:<16} meshes touch the bed as '{}'\n", mc.links[c.link].name,
                m.bed->dem->materials()[static_cast<std::size_t>(c.material)].name);
   const scene::HitchSpec& h = m.scene.machine->hitch;
-  fmt::print("hitch     {:g} m/s along [{:g} {:g} {:g}], vertical {}\n", h.speed, h.direction.x(), h.direction.y(),
-             h.direction.z(),
-             h.vertical == scene::VerticalMode::kHeld ? "held"
-                                                      : fmt::format("floating under {:g} N down-force", h.down_force));
-  fmt::print("ground    {}\n", m.scene.ground ? fmt::format("plane at z = {:g} m", m.scene.ground->height) : "none");
+  fmt::print("hitch     {:g} m/s along [{:g} {:g} {:g}], vertical {}\n", h.speed, h.direction.x(),
+             h.direction.y(), h.direction.z(),
+             h.vertical == scene::VerticalMode::kHeld
+                 ? "held"
+                 : fmt::format("floating under {:g} N down-force", h.down_force));
+  fmt::print("ground    {}\n",
+             m.scene.ground ? fmt::format("plane at z = {:g} m", m.scene.ground->height) : "none");
 }
 
 void print_bed(const model::BedModel& b) {
@@ -91,12 +101,16 @@ void print_bed(const model::BedModel& b) {
     fmt::print("  material {:<10} density {:g} kg/m^3, G {:g} Pa, nu {:g}\n", mat.name, mat.density,
                mat.shear_modulus, mat.poisson);
   if (s.fill)
-    fmt::print("  fill    {} spheres of '{}', r = {:g} mm, lattice to {:g} m{}\n", b.fill_count, s.fill->material,
-               s.fill->radius * 1e3, s.fill->height,
-               s.fill->bulk_density ? fmt::format(", bulk density {:g} kg/m^3", *s.fill->bulk_density) : "");
-  fmt::print("  file    {}\n", s.file.empty() ? "none (prepared every run)"
-                                              : (fs::exists(s.file) ? s.file : s.file + " (not made yet)"));
-  fmt::print("  time step {:g} s{}; {}\n", b.dem->dt(), b.dt_auto ? " (auto)" : "", b.step.describe());
+    fmt::print("  fill    {} spheres of '{}', r = {:g} mm, lattice to {:g} m{}\n", b.fill_count,
+               s.fill->material, s.fill->radius * 1e3, s.fill->height,
+               s.fill->bulk_density
+                   ? fmt::format(", bulk density {:g} kg/m^3", *s.fill->bulk_density)
+                   : "");
+  fmt::print("  file    {}\n", s.file.empty()
+                                   ? "none (prepared every run)"
+                                   : (fs::exists(s.file) ? s.file : s.file + " (not made yet)"));
+  fmt::print("  time step {:g} s{}; {}\n", b.dem->dt(), b.dt_auto ? " (auto)" : "",
+             b.step.describe());
 }
 
 // Cost of the real run, measured on a short stretch of it (not guessed).
@@ -109,24 +123,30 @@ void print_cost(const model::Model& m, std::unique_ptr<dem::State> bed) {
   sim.advance(static_cast<double>(probe) * m.base_dt());
   double per_step = seconds_since(t0) / static_cast<double>(std::max(1L, probe));
   if (sim.has_bed()) bytes = std::max(bytes, sim.bed().bytes());
-  fmt::print("time      end {:g} s: {} steps of {:g} s{}\n", m.scene.time.end, m.base_steps(), m.base_dt(),
-             m.has_machine() && m.bed ? fmt::format(", Bullet every {} (mbd_dt {:g} s)", m.scene.time.coupling,
-                                                    m.scene.time.mbd_dt)
+  fmt::print("time      end {:g} s: {} steps of {:g} s{}\n", m.scene.time.end, m.base_steps(),
+             m.base_dt(),
+             m.has_machine() && m.bed ? fmt::format(", Bullet every {} (mbd_dt {:g} s)",
+                                                    m.scene.time.coupling, m.scene.time.mbd_dt)
                                       : "");
   if (particles)
-    fmt::print("memory    {:.1f} MB for {} particles ({:.0f} B each)\n", static_cast<double>(bytes) / 1e6, particles,
+    fmt::print("memory    {:.1f} MB for {} particles ({:.0f} B each)\n",
+               static_cast<double>(bytes) / 1e6, particles,
                static_cast<double>(bytes) / static_cast<double>(particles));
-  fmt::print("cost      {:.3g} ms per step (measured over {} steps on {} threads): about {:.1f} s for the run\n",
-             per_step * 1e3, probe, omp_get_max_threads(), per_step * static_cast<double>(m.base_steps()));
+  fmt::print(
+      "cost      {:.3g} ms per step (measured over {} steps on {} threads): about {:.1f} s for the "
+      "run\n",
+      per_step * 1e3, probe, omp_get_max_threads(), per_step * static_cast<double>(m.base_steps()));
 }
 
 void print_bed_report(const couple::BedReport& r) {
-  fmt::print("bed       {} {} particles in {:.1f} s; surface at {:.4f} m; bulk density {:.1f} kg/m^3 "
-             "(cubes {}: {:.1f} .. {:.1f}); particle density {:.1f} kg/m^3{}\n",
-             r.reused ? "loaded" : "prepared", r.particles, r.wall_time, r.surface, r.bulk_density, r.cubes,
-             r.bulk_density_min, r.bulk_density_max, r.particle_density,
-             r.reused ? "" : fmt::format("; settled {:.3g} s simulated, KE {:.3g} J{}", r.settle_time,
-                                         r.kinetic_energy, r.settled ? "" : " (NOT below the bound)"));
+  fmt::print(
+      "bed       {} {} particles in {:.1f} s; surface at {:.4f} m; bulk density {:.1f} kg/m^3 "
+      "(cubes {}: {:.1f} .. {:.1f}); particle density {:.1f} kg/m^3{}\n",
+      r.reused ? "loaded" : "prepared", r.particles, r.wall_time, r.surface, r.bulk_density,
+      r.cubes, r.bulk_density_min, r.bulk_density_max, r.particle_density,
+      r.reused ? ""
+               : fmt::format("; settled {:.3g} s simulated, KE {:.3g} J{}", r.settle_time,
+                             r.kinetic_energy, r.settled ? "" : " (NOT below the bound)"));
 }
 
 }  // namespace
@@ -137,7 +157,8 @@ int check_command(const RunOptions& opt) {
   const scene::SceneSpec& s = m.scene;
   fmt::print("scene     {} ({})\n", s.name, s.file);
   for (const scene::Param& p : s.params)
-    fmt::print("param     {} = {}{}\n", p.name, p.text, p.overridden ? "  (set on the command line)" : "");
+    fmt::print("param     {} = {}{}\n", p.name, p.text,
+               p.overridden ? "  (set on the command line)" : "");
   if (m.has_machine()) print_machine(m);
   std::unique_ptr<dem::State> bed;
   if (m.bed) {
@@ -169,7 +190,8 @@ int prepare_command(const RunOptions& opt) {
   auto progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
   auto bed = couple::obtain_bed(*m.bed, true, report, progress);
   print_bed_report(report);
-  if (m.bed->spec.file.empty()) fmt::print("note: the scene has no bed.file, so nothing was saved\n");
+  if (m.bed->spec.file.empty())
+    fmt::print("note: the scene has no bed.file, so nothing was saved\n");
   return kExitOk;
 }
 
@@ -179,7 +201,9 @@ int run_command(const RunOptions& opt) {
   fs::path out = opt.out.empty() ? fs::path("out") / m.scene.name : fs::path(opt.out);
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (ec) throw InputError({"--out " + out.string(), 0, 0}, fmt::format("cannot create folder: {}", ec.message()));
+  if (ec)
+    throw InputError({"--out " + out.string(), 0, 0},
+                     fmt::format("cannot create folder: {}", ec.message()));
 
   Summary summary(m, (out / "summary.json").string());
   summary.write("running");
@@ -216,9 +240,11 @@ int run_command(const RunOptions& opt) {
   progress.finish();
   summary.set_run(sim, seconds_since(t0));
   summary.write("complete");
-  std::string frames = sim.frames_written() ? fmt::format(", frames/ with {} images", sim.frames_written()) : "";
-  fmt::print("tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json{})\n", kVersion,
-             m.scene.name, sim.time(), sim.steps(), out.string(), frames);
+  std::string frames =
+      sim.frames_written() ? fmt::format(", frames/ with {} images", sim.frames_written()) : "";
+  fmt::print(
+      "tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json{})\n",
+      kVersion, m.scene.name, sim.time(), sim.steps(), out.string(), frames);
   return kExitOk;
 }
 

@@ -1,5 +1,8 @@
 // tilth: simulates agricultural implements working a bed of soil, straw and additives.
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +13,13 @@
 
 int main(int argc, char** argv) {
   using namespace tilth;
+  // Why: spinning OpenMP threads lose half the speed (or far more) whenever the cores are
+  // shared; libgomp reads its wait policy before main, so set it and start again once.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "passive", 1);
+    execv("/proc/self/exe", argv);
+    // execv only returns on failure: carry on with the default policy.
+  }
   CLI::App cli{"tilth: agricultural implements in soil, straw and additives (Bullet + DEM)"};
   cli.set_version_flag("--version", std::string("tilth ") + app::kVersion);
   cli.require_subcommand(1);
@@ -30,9 +40,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   run->add_option("--threads", opt.threads, "worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
-  CLI::App* prepare = cli.add_subcommand("prepare", "fill and settle the scene's bed and save it to bed.file");
+  CLI::App* prepare =
+      cli.add_subcommand("prepare", "fill and settle the scene's bed and save it to bed.file");
   add_scene_options(prepare);
-  prepare->add_option("--threads", opt.threads, "worker threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  prepare->add_option("--threads", opt.threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
   CLI::App* check =
       cli.add_subcommand("check", "validate a scene and print what the run will hold and cost");
   add_scene_options(check);

@@ -46,7 +46,9 @@ void measure(const model::BedModel& bed, const dem::State& s, BedReport& r) {
   r.bulk_density = d.mean;
   r.bulk_density_min = d.min;
   r.bulk_density_max = d.max;
-  if (s.n > 0) r.particle_density = s.mass[0] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.radius[0], 3));
+  if (s.n > 0)
+    r.particle_density =
+        s.mass[0] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.radius[0], 3));
 }
 
 }  // namespace
@@ -70,13 +72,15 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
     BedReport first;
     measure(bed, *state, first);
     if (first.bulk_density <= 0.0)
-      throw InputError(b.where, fmt::format("bed.fill.cube ({:g} m) does not fit in the settled bed "
-                                            "({:g} m deep): no cube to measure the bulk density in",
-                                            f.cube, first.surface - b.bin_lo.z()));
+      throw InputError(b.where,
+                       fmt::format("bed.fill.cube ({:g} m) does not fit in the settled bed "
+                                   "({:g} m deep): no cube to measure the bulk density in",
+                                   f.cube, first.surface - b.bin_lo.z()));
     double rho = dem::adjusted_particle_density(lf.density, first.bulk_density, *f.bulk_density);
     dem::set_particle_density(*state, rho);
-    if (progress) progress(fmt::format("bed: bulk density {:.1f} kg/m^3, particle density set to {:.1f} kg/m^3",
-                                       first.bulk_density, rho));
+    if (progress)
+      progress(fmt::format("bed: bulk density {:.1f} kg/m^3, particle density set to {:.1f} kg/m^3",
+                           first.bulk_density, rho));
     dem::SettleResult again = dem::settle(model, *state, f.settle_energy, max_steps);
     r.settle_time += static_cast<double>(again.steps) * model.dt();
     sr.settled = again.settled;
@@ -117,7 +121,9 @@ std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, B
     if (progress) progress(fmt::format("bed: {} was made by another recipe; preparing anew", file));
   }
   if (!bed.spec.fill)
-    throw InputError(bed.spec.where, fmt::format("bed file '{}' does not exist and there is no fill: to make it", file));
+    throw InputError(
+        bed.spec.where,
+        fmt::format("bed file '{}' does not exist and there is no fill: to make it", file));
   auto state = prepare_bed(bed, r, progress);
   if (!file.empty()) {
     std::filesystem::path dir = std::filesystem::path(file).parent_path();

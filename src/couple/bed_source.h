@@ -14,7 +14,7 @@ namespace tilth::couple {
 
 // What preparation did and measured (for the log and summary.json).
 struct BedReport {
-  bool reused = false;            // loaded from the bed file
+  bool reused = false;  // loaded from the bed file
   std::size_t particles = 0;
   double settle_time = 0.0;       // s simulated while settling
   double wall_time = 0.0;         // s spent preparing (or loading)
@@ -25,18 +25,20 @@ struct BedReport {
   double bulk_density = 0.0;      // kg/m^3, mean over the measuring cubes
   double bulk_density_min = 0.0, bulk_density_max = 0.0;
   std::size_t cubes = 0;
-  std::size_t bytes = 0;          // memory of the state
+  std::size_t bytes = 0;  // memory of the state
 };
 
 // True when the bed file exists and was made by this recipe (or the bed has no fill).
 bool saved_bed_usable(const model::BedModel& bed);
 
 // `force`: prepare even when a matching bed file exists. `progress` gets a line now and then.
-std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, BedReport& report,
-                                       const std::function<void(const std::string&)>& progress = {});
+std::unique_ptr<dem::State> obtain_bed(
+    const model::BedModel& bed, bool force, BedReport& report,
+    const std::function<void(const std::string&)>& progress = {});
 
 // Fill, settle and adjust as the bed's fill says (no files).
-std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& report,
-                                        const std::function<void(const std::string&)>& progress = {});
+std::unique_ptr<dem::State> prepare_bed(
+    const model::BedModel& bed, BedReport& report,
+    const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace tilth::couple

@@ -16,7 +16,10 @@ constexpr double kLayer = 0.05;  // m
 }  // namespace
 
 FrameProbe::FrameProbe(const model::Model& model, const scene::FramesSpec& spec, std::string folder)
-    : model_(model), spec_(spec), folder_(std::move(folder)), renderer_(std::make_unique<render::Renderer>()) {
+    : model_(model),
+      spec_(spec),
+      folder_(std::move(folder)),
+      renderer_(std::make_unique<render::Renderer>()) {
   std::filesystem::create_directories(folder_);
 }
 
@@ -61,7 +64,8 @@ render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State*
     scalar_.resize(n);
     if (spec_.color == "speed") {
       for (std::size_t i = 0; i < n; ++i)
-        scalar_[i] = std::sqrt(bed->vx[i] * bed->vx[i] + bed->vy[i] * bed->vy[i] + bed->vz[i] * bed->vz[i]);
+        scalar_[i] =
+            std::sqrt(bed->vx[i] * bed->vx[i] + bed->vy[i] * bed->vy[i] + bed->vz[i] * bed->vz[i]);
       s.map = render::ColourMap::viridis;
       s.label = "speed [m/s]";
     } else if (spec_.color == "layer") {
@@ -110,16 +114,18 @@ render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State*
       box = mbox;
       target = mbox.centre();
     }
-    f.camera = render::camera_preset(render::parse_camera_preset(spec_.camera.c_str()), box, aspect, target,
-                                     render::PresetAxes{}, spec_.fov * kDeg);
+    f.camera = render::camera_preset(render::parse_camera_preset(spec_.camera.c_str()), box, aspect,
+                                     target, render::PresetAxes{}, spec_.fov * kDeg);
   }
   if (spec_.slab) f.slab = render::Slab{spec_.slab_normal, (*spec_.slab)[0], (*spec_.slab)[1]};
   f.overlay.text = fmt::format("{}\n{}", model_.scene.name, render::time_label(time));
   return f;
 }
 
-void FrameProbe::write(const mbd::Multibody* machine, const dem::State* bed, double time, long index) {
-  renderer_->render_png(build(machine, bed, time), std::filesystem::path(folder_) / fmt::format("{:06d}.png", index));
+void FrameProbe::write(const mbd::Multibody* machine, const dem::State* bed, double time,
+                       long index) {
+  renderer_->render_png(build(machine, bed, time),
+                        std::filesystem::path(folder_) / fmt::format("{:06d}.png", index));
   ++written_;
 }
 

@@ -28,9 +28,9 @@ class FrameProbe {
   std::string folder_;
   std::unique_ptr<render::Renderer> renderer_;
   int written_ = 0;
-  std::vector<double> scalar_;           // per-particle colour value of the current frame
-  std::vector<double> start_z_;          // m, by particle id: height in the first frame
-  double start_surface_ = 0.0;           // m, top of the bed in the first frame
+  std::vector<double> scalar_;   // per-particle colour value of the current frame
+  std::vector<double> start_z_;  // m, by particle id: height in the first frame
+  double start_surface_ = 0.0;   // m, top of the bed in the first frame
 };
 
 }  // namespace tilth::couple

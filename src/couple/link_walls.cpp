@@ -18,7 +18,8 @@ std::shared_ptr<const dem::TriangleMesh> link_mesh(const model::Link& link) {
       xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
     }
     for (const auto& t : g.mesh->triangles)
-      for (int k = 0; k < 3; ++k) tri.push_back(base + static_cast<std::uint32_t>(t[static_cast<std::size_t>(k)]));
+      for (int k = 0; k < 3; ++k)
+        tri.push_back(base + static_cast<std::uint32_t>(t[static_cast<std::size_t>(k)]));
   }
   return std::make_shared<const dem::TriangleMesh>(xyz, tri);
 }
@@ -58,6 +59,29 @@ void LinkWalls::place(double tau) {
     // Torques about the centre of mass, where Bullet takes link forces.
     b.torque_point = s.com + s.v * tau;
   }
+}
+
+std::size_t LinkWalls::overlapping(std::size_t i, const dem::State& bed) {
+  dem::MeshBody& b = walls_.bodies[i];
+  Vec3 lo, hi;
+  b.wall.world_bounds(lo, hi);
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < bed.n; ++p) {
+    const Vec3 c(bed.x[p], bed.y[p], bed.z[p]);
+    const double r = bed.radius[p];
+    if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
+    std::size_t nc = b.wall.contacts(c, r, 0.0, scratch_, contacts_);
+    if (nc > contacts_.size()) {
+      contacts_.resize(2 * nc);
+      nc = b.wall.contacts(c, r, 0.0, scratch_, contacts_);
+    }
+    for (std::size_t k = 0; k < nc; ++k)
+      if (contacts_[k].overlap > 0.0) {
+        ++count;
+        break;
+      }
+  }
+  return count;
 }
 
 void LinkWalls::accumulate() {

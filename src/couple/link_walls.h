@@ -28,7 +28,12 @@ class LinkWalls {
   // Hands the interval's average wrench to the links (for the next Bullet step); resets.
   void apply(mbd::Multibody& machine);
 
+  // Particles that overlap wall `i` where it stands now (after place()).
+  std::size_t overlapping(std::size_t i, const dem::State& bed);
+
   dem::MeshWalls& walls() { return walls_; }
+  // Force the particles put on wall `i` in the last DEM step (N, world).
+  const Vec3& step_force(std::size_t i) const { return walls_.bodies[i].wrench.force; }
   std::size_t count() const { return links_.size(); }
   int link(std::size_t i) const { return links_[i]; }
   // Average wrench handed over by the last apply(), about each link's centre of mass.
@@ -40,6 +45,8 @@ class LinkWalls {
  private:
   const model::Model& model_;
   dem::MeshWalls walls_;
+  dem::MeshQueryScratch scratch_;  // for overlapping()
+  std::vector<dem::MeshContact> contacts_ = std::vector<dem::MeshContact>(16);
   std::vector<int> links_;             // URDF link of each wall
   std::vector<mbd::LinkState> start_;  // link states at the interval's start
   std::vector<dem::Wrench> sum_, last_;

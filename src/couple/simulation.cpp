@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.h"
 #include "dem/step.h"
 
 namespace tilth::couple {
@@ -25,7 +28,26 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
     : model_(model), bed_(std::move(bed)) {
   if (model.has_machine()) mbd_ = std::make_unique<mbd::Multibody>(model);
   if (model.bed && !bed_) throw std::logic_error("a scene with a bed needs its settled state");
-  if (mbd_ && bed_ && !model.coupled.empty()) walls_ = std::make_unique<LinkWalls>(model);
+  if (mbd_ && bed_ && !model.coupled.empty()) {
+    walls_ = std::make_unique<LinkWalls>(model);
+    // SPEC: a part placed inside a settled bed traps particles and gives meaningless
+    // forces; it must enter from outside (or the bed be prepared around it).
+    walls_->begin_interval(*mbd_);
+    walls_->place(0.0);
+    for (std::size_t i = 0; i < walls_->count(); ++i)
+      if (std::size_t n = walls_->overlapping(i, *bed_); n > 0) {
+        const model::Link& link = model.machine.links[static_cast<std::size_t>(walls_->link(i))];
+        double top = 0.0;
+        for (std::size_t p = 0; p < bed_->n; ++p) top = std::max(top, bed_->z[p] + bed_->radius[p]);
+        throw InputError(
+            model.scene.machine->position_where,
+            fmt::format("link '{}' starts inside the bed ({} particles overlap it): a tool must "
+                        "enter the bed from outside. Start it above the surface (highest "
+                        "particle top at z = {:.4f} m) or outside the bin and let the hitch "
+                        "bring it in",
+                        link.name, n, top));
+      }
+  }
   coupling_ = model.bed ? model.scene.time.coupling : 1;
 
   columns_.push_back("t");
@@ -37,8 +59,10 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
       columns_.push_back(j.name + ".speed");
     }
     for (const model::Drive& d : model.drives)
-      columns_.push_back(mc.joints[d.joint].name + (mc.joints[d.joint].is_angular() ? ".torque" : ".force"));
-    for (const char* c : {"hitch.position", "hitch.speed", "hitch.height", "hitch.draft", "hitch.vertical"})
+      columns_.push_back(mc.joints[d.joint].name +
+                         (mc.joints[d.joint].is_angular() ? ".torque" : ".force"));
+    for (const char* c :
+         {"hitch.position", "hitch.speed", "hitch.height", "hitch.draft", "hitch.vertical"})
       columns_.emplace_back(c);
     for (const model::Loop& l : model.loops) columns_.push_back("loop." + l.name + ".gap");
     if (walls_)
@@ -78,13 +102,15 @@ std::vector<double> Simulation::sample() const {
       v.push_back(mbd_->joint_position(static_cast<int>(j)));
       v.push_back(mbd_->joint_velocity(static_cast<int>(j)));
     }
-    for (std::size_t d = 0; d < model_.drives.size(); ++d) v.push_back(mbd_->drive_effort(static_cast<int>(d)));
+    for (std::size_t d = 0; d < model_.drives.size(); ++d)
+      v.push_back(mbd_->drive_effort(static_cast<int>(d)));
     v.push_back(mbd_->hitch_position());
     v.push_back(mbd_->hitch_speed());
     v.push_back(mbd_->hitch_height());
     v.push_back(mbd_->hitch_draft());
     v.push_back(mbd_->hitch_vertical());
-    for (std::size_t l = 0; l < model_.loops.size(); ++l) v.push_back(mbd_->loop_gap(static_cast<int>(l)));
+    for (std::size_t l = 0; l < model_.loops.size(); ++l)
+      v.push_back(mbd_->loop_gap(static_cast<int>(l)));
     if (walls_)
       for (std::size_t i = 0; i < walls_->count(); ++i) {
         const Vec3& f = walls_->last_wrench(i).force;

@@ -31,7 +31,8 @@ class Simulation {
  public:
   // `out_dir` empty: no files at all (tests); else log.csv and, when the scene asks for
   // them, frames/ inside it. `bed`: the settled bed to start from (scenes with a bed).
-  Simulation(const model::Model& model, const std::string& out_dir, std::unique_ptr<dem::State> bed = {});
+  Simulation(const model::Model& model, const std::string& out_dir,
+             std::unique_ptr<dem::State> bed = {});
   ~Simulation();
 
   // Steps until the simulated time reaches `until` (s). Throws NumericalError.

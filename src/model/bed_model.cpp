@@ -8,7 +8,8 @@ namespace tilth::model {
 
 namespace {
 
-int material_or_fail(const scene::BedSpec& b, const std::string& name, const SourceLocation& where) {
+int material_or_fail(const scene::BedSpec& b, const std::string& name,
+                     const SourceLocation& where) {
   for (std::size_t i = 0; i < b.materials.size(); ++i)
     if (b.materials[i].name == name) return static_cast<int>(i);
   std::string names;
@@ -23,8 +24,9 @@ dem::LatticeFill lattice_fill(const BedModel& bm) {
   const int material = bm.fill_material;
   const scene::FillSpec& f = *b.fill;
   dem::LatticeFill lf;
-  lf.region.lo = b.bin_lo;
-  lf.region.hi = Vec3(b.bin_hi.x(), b.bin_hi.y(), b.bin_lo.z() + f.height);
+  lf.region.lo = f.region ? (*f.region)[0] : b.bin_lo;
+  lf.region.hi =
+      f.region ? (*f.region)[1] : Vec3(b.bin_hi.x(), b.bin_hi.y(), b.bin_lo.z() + f.height);
   lf.radius = f.radius;
   lf.radius_spread = f.radius_spread;
   lf.pitch_factor = f.pitch_factor;
@@ -61,18 +63,22 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
     for (int c = a; c < nm; ++c) {
       if (table[static_cast<std::size_t>(a * nm + c)]) continue;
       if (in_particles[static_cast<std::size_t>(a)] || in_particles[static_cast<std::size_t>(c)])
-        throw InputError(b.where, fmt::format("bed.pairs: pair {}-{} is missing (particles of '{}' can touch '{}')",
-                                              b.materials[a].name, b.materials[c].name,
-                                              in_particles[static_cast<std::size_t>(a)] ? b.materials[a].name
-                                                                                        : b.materials[c].name,
-                                              in_particles[static_cast<std::size_t>(a)] ? b.materials[c].name
-                                                                                        : b.materials[a].name));
+        throw InputError(
+            b.where,
+            fmt::format("bed.pairs: pair {}-{} is missing (particles of '{}' can touch '{}')",
+                        b.materials[a].name, b.materials[c].name,
+                        in_particles[static_cast<std::size_t>(a)] ? b.materials[a].name
+                                                                  : b.materials[c].name,
+                        in_particles[static_cast<std::size_t>(a)] ? b.materials[c].name
+                                                                  : b.materials[a].name));
       ms.pairs.push_back({a, c, {}});
     }
 
   ms.gravity = gravity;
   ms.rolling = b.rolling == "none" ? dem::RollingModel::kNone : dem::RollingModel::kConstantTorque;
-  const double fill_top = b.fill ? b.bin_lo.z() + b.fill->height : b.bin_hi.z();
+  const double fill_top =
+      b.fill ? (b.fill->region ? (*b.fill->region)[1].z() : b.bin_lo.z() + b.fill->height)
+             : b.bin_hi.z();
   // Why the margins: particles thrown above the bin or past its ends are lost, not tracked.
   ms.domain.lo = b.bin_lo - Vec3(0.0, 0.0, 0.05);
   ms.domain.hi = Vec3(b.bin_hi.x(), b.bin_hi.y(), std::max(b.bin_hi.z(), fill_top) + 1.0);
@@ -95,26 +101,36 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
       throw InputError(b.dt_where, "dt: auto needs the particle sizes: give bed.fill, or a dt");
     ms.dt = bm.step.auto_dt;
   } else if (!bm.kinds.empty() && ms.dt > ms.dt_safety * bm.step.stable_dt) {
-    throw InputError(b.dt_where, fmt::format("bed.dt = {:g} s is above the stable limit {:g} s ({})", ms.dt,
-                                             bm.step.stable_dt, bm.step.describe()));
+    throw InputError(b.dt_where,
+                     fmt::format("bed.dt = {:g} s is above the stable limit {:g} s ({})", ms.dt,
+                                 bm.step.stable_dt, bm.step.describe()));
   }
   bm.dem = std::make_shared<const dem::Model>(ms);
 
   // The recipe: everything that decides the settled bed, in a stable text form.
-  std::string r = fmt::format("tilth bed recipe 1\ngravity {:.17g} {:.17g} {:.17g}\ndt {:.17g}\nrolling {}\n",
-                              gravity.x(), gravity.y(), gravity.z(), ms.dt, b.rolling);
+  std::string r =
+      fmt::format("tilth bed recipe 1\ngravity {:.17g} {:.17g} {:.17g}\ndt {:.17g}\nrolling {}\n",
+                  gravity.x(), gravity.y(), gravity.z(), ms.dt, b.rolling);
   for (const auto& m : b.materials)
-    r += fmt::format("material {} {:.17g} {:.17g} {:.17g}\n", m.name, m.density, m.shear_modulus, m.poisson);
+    r += fmt::format("material {} {:.17g} {:.17g} {:.17g}\n", m.name, m.density, m.shear_modulus,
+                     m.poisson);
   for (const auto& p : b.pairs)
-    r += fmt::format("pair {}-{} {:.17g} {:.17g} {:.17g}\n", p.a, p.b, p.restitution, p.friction, p.rolling_friction);
-  r += fmt::format("bin {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {}\n", b.bin_lo.x(), b.bin_lo.y(),
-                   b.bin_lo.z(), b.bin_hi.x(), b.bin_hi.y(), b.bin_hi.z(), b.wall_material);
+    r += fmt::format("pair {}-{} {:.17g} {:.17g} {:.17g}\n", p.a, p.b, p.restitution, p.friction,
+                     p.rolling_friction);
+  r += fmt::format("bin {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {}\n", b.bin_lo.x(),
+                   b.bin_lo.y(), b.bin_lo.z(), b.bin_hi.x(), b.bin_hi.y(), b.bin_hi.z(),
+                   b.wall_material);
   if (b.fill) {
     const scene::FillSpec& f = *b.fill;
-    r += fmt::format("fill {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {:.17g} {}\n", f.material,
-                     f.radius, f.radius_spread, f.height, f.pitch_factor, f.jitter,
-                     f.bulk_density ? fmt::format("{:.17g}", *f.bulk_density) : "none", f.cube, f.settle_energy,
-                     f.settle_time, f.seed);
+    if (f.region)
+      r += fmt::format("region {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n",
+                       (*f.region)[0].x(), (*f.region)[0].y(), (*f.region)[0].z(),
+                       (*f.region)[1].x(), (*f.region)[1].y(), (*f.region)[1].z());
+    r += fmt::format(
+        "fill {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {} {:.17g} {:.17g} {:.17g} {}\n",
+        f.material, f.radius, f.radius_spread, f.height, f.pitch_factor, f.jitter,
+        f.bulk_density ? fmt::format("{:.17g}", *f.bulk_density) : "none", f.cube, f.settle_energy,
+        f.settle_time, f.seed);
   }
   bm.recipe = r;
   return bm;

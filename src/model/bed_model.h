@@ -16,12 +16,12 @@ namespace tilth::model {
 
 struct BedModel {
   scene::BedSpec spec;
-  std::shared_ptr<const dem::Model> dem;    // const for the whole run
-  std::vector<dem::ParticleKind> kinds;     // what the fill makes (for the step estimate)
-  dem::StepEstimate step;                   // Rayleigh and Hertz estimates, chosen dt
+  std::shared_ptr<const dem::Model> dem;  // const for the whole run
+  std::vector<dem::ParticleKind> kinds;   // what the fill makes (for the step estimate)
+  dem::StepEstimate step;                 // Rayleigh and Hertz estimates, chosen dt
   bool dt_auto = false;
-  int fill_material = -1;                   // index into dem->materials()
-  std::size_t fill_count = 0;               // spheres the lattice fill makes
+  int fill_material = -1;      // index into dem->materials()
+  std::size_t fill_count = 0;  // spheres the lattice fill makes
   // Everything that decides the settled bed, as text: a saved bed is reused only when its
   // recipe is the same.
   std::string recipe;

@@ -13,7 +13,9 @@ long Model::mbd_steps() const {
 
 double Model::base_dt() const { return bed ? bed->dem->dt() : scene.time.mbd_dt; }
 
-long Model::base_steps() const { return static_cast<long>(std::ceil(scene.time.end / base_dt() - 1e-9)); }
+long Model::base_steps() const {
+  return static_cast<long>(std::ceil(scene.time.end / base_dt() - 1e-9));
+}
 
 namespace {
 
@@ -220,12 +222,14 @@ Model compile(const scene::SceneSpec& s) {
       for (std::size_t i = 0; i < s.bed->materials.size(); ++i)
         if (s.bed->materials[i].name == c.material) cl.material = static_cast<int>(i);
       if (cl.material < 0)
-        throw InputError(c.material_where, fmt::format("material '{}' is not in bed.materials", c.material));
+        throw InputError(c.material_where,
+                         fmt::format("material '{}' is not in bed.materials", c.material));
       bool has_mesh = false;
       for (const Geometry& g : m.machine.links[static_cast<std::size_t>(cl.link)].collision)
         has_mesh = has_mesh || g.kind == Geometry::Kind::kMesh;
       if (!has_mesh)
-        throw InputError(c.where, fmt::format("link '{}' has no collision mesh to touch the bed with", c.link));
+        throw InputError(
+            c.where, fmt::format("link '{}' has no collision mesh to touch the bed with", c.link));
       m.coupled.push_back(cl);
     }
   }

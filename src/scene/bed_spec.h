@@ -2,6 +2,7 @@
 // filled and settled, where the settled bed is kept), as plain SI structs.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -34,15 +35,17 @@ struct PairSpec {
 struct FillSpec {
   std::string material;
   SourceLocation material_where;
-  double radius = 0.01;                 // m
-  double radius_spread = 0.0;           // 1, radii uniform in r (1 +/- spread)
-  double height = 0.0;                  // m above the bin floor the lattice reaches
-  double pitch_factor = 2.1;            // 1, lattice pitch / r_max
-  double jitter = 0.04;                 // 1, of the radius
-  std::optional<double> bulk_density;   // kg/m^3, target
-  double cube = 0.3;                    // m, edge of the measuring cubes
-  double settle_energy = 1e-7;          // J per particle: settled below this
-  double settle_time = 3.0;             // s, longest settling allowed
+  double radius = 0.01;                       // m
+  double radius_spread = 0.0;                 // 1, radii uniform in r (1 +/- spread)
+  double height = 0.0;                        // m above the bin floor the lattice reaches
+  std::optional<std::array<Vec3, 2>> region;  // m, lattice box inside the bin (default: the
+                                              // bin's floor area up to `height`)
+  double pitch_factor = 2.1;                  // 1, lattice pitch / r_max
+  double jitter = 0.04;                       // 1, of the radius
+  std::optional<double> bulk_density;         // kg/m^3, target
+  double cube = 0.3;                          // m, edge of the measuring cubes
+  double settle_energy = 1e-7;                // J per particle: settled below this
+  double settle_time = 3.0;                   // s, longest settling allowed
   std::uint64_t seed = 1;
 };
 
@@ -53,12 +56,12 @@ struct BedSpec {
   std::string rolling = "constant_torque";  // or "none"
   std::optional<double> dt;                 // s; empty: auto
   SourceLocation dt_where;
-  Vec3 bin_lo = Vec3::Zero();               // m, inner corner of the soil bin
-  Vec3 bin_hi = Vec3::Zero();               // m
+  Vec3 bin_lo = Vec3::Zero();  // m, inner corner of the soil bin
+  Vec3 bin_hi = Vec3::Zero();  // m
   std::string wall_material;
   SourceLocation wall_where;
   std::optional<FillSpec> fill;
-  std::string file;                         // where the settled bed is kept ("" = nowhere)
+  std::string file;  // where the settled bed is kept ("" = nowhere)
 };
 
 }  // namespace tilth::scene

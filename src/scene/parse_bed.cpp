@@ -35,7 +35,8 @@ PairSpec read_pair(const std::string& name, Reader r) {
   // Restitution 0 would make beta = -1 (ln 0): the damping formula needs e > 0.
   p.restitution = r.quantity("restitution", dim::kNone, {0.0, 1.0, true});
   p.friction = r.quantity("friction", dim::kNone, Range::between(0.0, 10.0));
-  p.rolling_friction = r.quantity_or("rolling_friction", dim::kNone, 0.0, Range::between(0.0, 10.0));
+  p.rolling_friction =
+      r.quantity_or("rolling_friction", dim::kNone, 0.0, Range::between(0.0, 10.0));
   r.finish();
   return p;
 }
@@ -45,16 +46,29 @@ FillSpec read_fill(Reader r, double bin_height) {
   f.material = r.string("material");
   f.material_where = r.where("material");
   f.radius = r.quantity("radius", dim::kLength, Range::positive());
-  f.radius_spread = r.quantity_or("radius_spread", dim::kNone, f.radius_spread, Range::between(0.0, 0.5));
+  f.radius_spread =
+      r.quantity_or("radius_spread", dim::kNone, f.radius_spread, Range::between(0.0, 0.5));
+  if (r.has("region") && r.has("height")) r.fail("height", "give region: or height:, not both");
   f.height = r.quantity_or("height", dim::kLength, bin_height, Range::positive());
-  f.pitch_factor = r.quantity_or("pitch_factor", dim::kNone, f.pitch_factor, Range::between(2.0, 10.0));
+  if (auto reg = r.optional_map("region")) {
+    Vec3 lo = reg->vec3("lo", dim::kLength), hi = reg->vec3("hi", dim::kLength);
+    if ((hi.array() <= lo.array()).any()) reg->fail("hi", "must be above lo in x, y and z");
+    reg->finish();
+    f.region = std::array<Vec3, 2>{lo, hi};
+  }
+  f.pitch_factor =
+      r.quantity_or("pitch_factor", dim::kNone, f.pitch_factor, Range::between(2.0, 10.0));
   f.jitter = r.quantity_or("jitter", dim::kNone, f.jitter, Range::between(0.0, 0.2));
   if (2.0 * (1.0 + f.radius_spread) + 2.0 * f.jitter > f.pitch_factor * (1.0 + f.radius_spread))
-    r.fail("jitter", "spheres would overlap on the lattice: lower jitter or radius_spread, or raise pitch_factor");
-  if (r.has("bulk_density")) f.bulk_density = r.quantity("bulk_density", dim::kDensity, Range::positive());
+    r.fail("jitter",
+           "spheres would overlap on the lattice: lower jitter or radius_spread, or raise "
+           "pitch_factor");
+  if (r.has("bulk_density"))
+    f.bulk_density = r.quantity("bulk_density", dim::kDensity, Range::positive());
   f.cube = r.quantity_or("cube", dim::kLength, f.cube, Range::positive());
   if (auto s = r.optional_map("settle")) {
-    f.settle_energy = s->quantity_or("energy_per_particle", dim::kTorque, f.settle_energy, Range::positive());
+    f.settle_energy =
+        s->quantity_or("energy_per_particle", dim::kTorque, f.settle_energy, Range::positive());
     // max_time 0: no settling (the run itself starts from the loose lattice).
     f.settle_time = s->quantity_or("max_time", dim::kTime, f.settle_time, Range::non_negative());
     s->finish();
@@ -85,7 +99,15 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   b.wall_material = bin.string("material");
   b.wall_where = bin.where("material");
   bin.finish();
-  if (auto fr = r.optional_map("fill")) b.fill = read_fill(*fr, size.z());
+  if (auto fr = r.optional_map("fill")) {
+    b.fill = read_fill(*fr, size.z());
+    if (b.fill->region) {
+      const auto& reg = *b.fill->region;
+      if ((reg[0].array() < b.bin_lo.array()).any() ||
+          (reg[1].head<2>().array() > b.bin_hi.head<2>().array()).any())
+        fr->fail("region", "the fill region must lie inside the bin");
+    }
+  }
   if (r.has("file")) {
     std::filesystem::path p(r.string("file"));
     if (p.is_relative()) p = std::filesystem::path(scene_folder) / p;

@@ -106,6 +106,7 @@ MachineSpec read_machine(Reader r) {
   MachineSpec m;
   m.urdf = r.existing_file("urdf");
   m.urdf_where = r.where("urdf");
+  m.position_where = r.has("position") ? r.where("position") : r.where();
   m.position = r.vec3_or("position", dim::kLength, Vec3::Zero());
   m.rpy = r.vec3_or("rpy", dim::kAngle, Vec3::Zero());
   for (auto& [name, dr] : r.named_maps("drives")) m.drives.push_back(read_drive(name, dr));
@@ -185,7 +186,8 @@ SceneSpec parse_scene(const Document& doc) {
                      "with a bed, Bullet steps every time.coupling DEM steps: give time.coupling, "
                      "not time.mbd_dt");
   if (s.machine && !s.machine->contacts.empty() && !s.bed)
-    throw InputError(root.map("machine").where("contacts"), "machine.contacts needs a bed: section");
+    throw InputError(root.map("machine").where("contacts"),
+                     "machine.contacts needs a bed: section");
   if (auto g = root.optional_map("ground")) s.ground = read_ground(*g);
   Reader out = root.map("output", false);
   s.output.log_every =

@@ -16,10 +16,10 @@
 namespace tilth::scene {
 
 struct TimeSpec {
-  double end = 0.0;            // s, simulated time
-  double mbd_dt = 1e-3;        // s, Bullet step (with a bed: coupling * bed dt)
-  bool mbd_dt_given = false;   // the scene wrote time.mbd_dt
-  int coupling = 1;            // DEM steps per Bullet step, when there is a bed
+  double end = 0.0;           // s, simulated time
+  double mbd_dt = 1e-3;       // s, Bullet step (with a bed: coupling * bed dt)
+  bool mbd_dt_given = false;  // the scene wrote time.mbd_dt
+  int coupling = 1;           // DEM steps per Bullet step, when there is a bed
   SourceLocation coupling_where;
   int solver_iterations = 50;  // Bullet multibody constraint solver iterations
   double loop_erp = 0.2;       // 1, loop-closure error reduction per step
@@ -82,7 +82,8 @@ struct MachineSpec {
   std::string urdf;  // resolved path
   SourceLocation urdf_where;
   Vec3 position = Vec3::Zero();  // m, start position of the root link origin
-  Vec3 rpy = Vec3::Zero();       // rad, start orientation of the root link
+  SourceLocation position_where;
+  Vec3 rpy = Vec3::Zero();  // rad, start orientation of the root link
   std::vector<DriveSpec> drives;
   std::vector<JointSpec> joints;
   std::vector<LoopSpec> loops;

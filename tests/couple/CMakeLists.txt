@@ -1,0 +1,2 @@
+tilth_add_test(couple_test coupling_test.cpp)
+target_link_libraries(couple_test PRIVATE tilth_couple tilth_test_support)
