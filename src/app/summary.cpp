@@ -10,6 +10,7 @@ Summary::Summary(const model::Model& m, std::string path) : path_(std::move(path
   json_["scene"] = m.scene.file;
   json_["name"] = m.scene.name;
   json_["status"] = "running";
+  stats_from_ = m.scene.output.stats_from;
   post::Json params = post::Json::object();
   for (const scene::Param& p : m.scene.params) {
     post::Json pj = post::Json::object();
@@ -50,6 +51,7 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
     signals[sim.columns()[i]] = sj;
   }
   json_["signals"] = signals;
+  json_["signals_from_s"] = stats_from_;
 }
 
 void Summary::set_bed(const couple::BedReport& r) {

@@ -21,6 +21,7 @@ class Summary {
 
  private:
   std::string path_;
+  double stats_from_ = 0.0;
   post::Json json_;
 };
 

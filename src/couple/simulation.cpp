@@ -129,8 +129,9 @@ std::vector<double> Simulation::sample() const {
 
 void Simulation::log_row() {
   std::vector<double> v = sample();
-  // The start row carries no efforts yet: statistics cover the rows after it.
-  if (steps_ > 0)
+  // The start row carries no efforts yet: statistics cover the rows after it (and after
+  // output.stats_from, the start of the steady part).
+  if (steps_ > 0 && v[0] >= model_.scene.output.stats_from - 1e-12)
     for (std::size_t i = 0; i < v.size(); ++i) stats_[i].add(v[i]);
   if (log_) log_->row(v);
   if (on_row) on_row(v);

@@ -8,7 +8,8 @@ target_link_libraries(tilth_dem PUBLIC tilth_core tilth_dem_mesh OpenMP::OpenMP_
   PRIVATE tilth_warnings)
 # -fno-math-errno -fno-trapping-math: sqrt without the errno branch and selects instead of
 # branches, so the batched contact loop vectorises (tilth uses neither errno nor FP traps).
-target_compile_options(tilth_dem PRIVATE -O3 -fno-math-errno -fno-trapping-math)
+target_compile_options(tilth_dem PRIVATE -O3 -fno-math-errno -fno-trapping-math
+  -ffp-contract=off)
 # Why an option: -march=native made the dense-bed benchmark ~30 % faster (AVX-512 machine),
 # but the binaries then only run on CPUs like the build machine's.
 option(TILTH_DEM_NATIVE "Build the DEM engine for the build machine's CPU (-march=native)" OFF)

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 namespace tilth::dem {
 
 namespace {
@@ -104,7 +106,8 @@ void restore_history(State& s) {
 void remove_outside(const Model& model, State& s) {
   const Box& d = model.domain();
   const std::size_t before = s.n;
-  s.removed_mass += s.remove_where([&](std::size_t i) { return !d.contains(s.x[i], s.y[i], s.z[i]); });
+  s.removed_mass +=
+      s.remove_where([&](std::size_t i) { return !d.contains(s.x[i], s.y[i], s.z[i]); });
   s.removed += before - s.n;
 }
 
@@ -219,6 +222,9 @@ void rebuild_neighbours(const Model& model, State& s) {
 
   nl.row_start.resize(n + 1);
   {
+    // Why per-thread buffers: threads take contiguous ranges of x-slabs, each writes its
+    // rows into its own buffer, and the buffers are then concatenated in slab order, so the
+    // list is the same whatever the thread count.
     // Raw pointers and a hand-grown output: through State& and push_back the compiler
     // reloads every array address after each store.
     const double* __restrict px = s.x.data();
@@ -227,55 +233,81 @@ void rebuild_neighbours(const Model& model, State& s) {
     const double* __restrict pr = s.radius.data();
     const std::uint32_t* __restrict cs = nl.cell_start.data();
     std::uint32_t* __restrict rs = nl.row_start.data();
-    if (nl.nbr.size() < n) nl.nbr.resize(n);
-    std::uint32_t* out = nl.nbr.data();
-    std::size_t cap = nl.nbr.size();
-    std::size_t cnt = 0;
-    std::size_t cj[13];
-    for (std::size_t ix = 0; ix < gx; ++ix)
-      for (std::size_t iy = 0; iy < gy; ++iy)
-        for (std::size_t iz = 0; iz < gz; ++iz) {
-          const std::size_t c = (ix * gy + iy) * gz + iz;
-          if (cs[c] == cs[c + 1]) continue;
-          // Forward neighbour cells inside the grid, and how many particles they hold.
-          int nc = 0;
-          std::size_t bound = cs[c + 1] - cs[c];
-          for (int f = 0; f < nf; ++f) {
-            const auto jx = static_cast<std::ptrdiff_t>(ix) + fwd[f][0];
-            const auto jy = static_cast<std::ptrdiff_t>(iy) + fwd[f][1];
-            const auto jz = static_cast<std::ptrdiff_t>(iz) + fwd[f][2];
-            if (jx < 0 || jy < 0 || jz < 0 || jx >= static_cast<std::ptrdiff_t>(gx) ||
-                jy >= static_cast<std::ptrdiff_t>(gy) || jz >= static_cast<std::ptrdiff_t>(gz))
-              continue;
-            const auto k = static_cast<std::size_t>(
-                (jx * static_cast<std::ptrdiff_t>(gy) + jy) * static_cast<std::ptrdiff_t>(gz) + jz);
-            if (cs[k] == cs[k + 1]) continue;
-            cj[nc++] = k;
-            bound += cs[k + 1] - cs[k];
-          }
-          for (std::uint32_t i = cs[c]; i < cs[c + 1]; ++i) {
-            if (cnt + bound > cap) {
-              // Grow by a quarter (not doubling): the list is most of the memory.
-              nl.nbr.resize(std::max(cnt + bound, cap + cap / 4));
-              out = nl.nbr.data();
-              cap = nl.nbr.size();
+    const int nt =
+        n >= 4096 ? std::max(1, std::min(omp_get_max_threads(), static_cast<int>(gx))) : 1;
+    std::vector<std::vector<std::uint32_t>> part(static_cast<std::size_t>(nt));
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t ix0 = gx * t / static_cast<std::size_t>(nt);
+      const std::size_t ix1 = gx * (t + 1) / static_cast<std::size_t>(nt);
+      std::vector<std::uint32_t>& buf = part[t];
+      // Expected size: the previous list's share of this range, plus a margin.
+      const std::size_t guess =
+          nl.pairs * (cs[ix1 * gy * gz] - cs[ix0 * gy * gz]) / std::max<std::size_t>(n, 1);
+      buf.resize(guess + guess / 8 + 64);
+      std::uint32_t* out = buf.data();
+      std::size_t cap = buf.size();
+      std::size_t cnt = 0;
+      std::size_t cj[13];
+      for (std::size_t ix = ix0; ix < ix1; ++ix)
+        for (std::size_t iy = 0; iy < gy; ++iy)
+          for (std::size_t iz = 0; iz < gz; ++iz) {
+            const std::size_t c = (ix * gy + iy) * gz + iz;
+            if (cs[c] == cs[c + 1]) continue;
+            // Forward neighbour cells inside the grid, and how many particles they hold.
+            int nc = 0;
+            std::size_t bound = cs[c + 1] - cs[c];
+            for (int f = 0; f < nf; ++f) {
+              const auto jx = static_cast<std::ptrdiff_t>(ix) + fwd[f][0];
+              const auto jy = static_cast<std::ptrdiff_t>(iy) + fwd[f][1];
+              const auto jz = static_cast<std::ptrdiff_t>(iz) + fwd[f][2];
+              if (jx < 0 || jy < 0 || jz < 0 || jx >= static_cast<std::ptrdiff_t>(gx) ||
+                  jy >= static_cast<std::ptrdiff_t>(gy) || jz >= static_cast<std::ptrdiff_t>(gz))
+                continue;
+              const auto k = static_cast<std::size_t>((jx * static_cast<std::ptrdiff_t>(gy) + jy) *
+                                                          static_cast<std::ptrdiff_t>(gz) +
+                                                      jz);
+              if (cs[k] == cs[k + 1]) continue;
+              cj[nc++] = k;
+              bound += cs[k + 1] - cs[k];
             }
-            rs[i] = static_cast<std::uint32_t>(cnt);
-            const double xi = px[i], yi = py[i], zi = pz[i], ri = pr[i] + skin;
-            for (std::uint32_t j = i + 1; j < cs[c + 1]; ++j) {
-              const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
-              const double cut = ri + pr[j];
-              if (dx * dx + dy * dy + dz * dz < cut * cut) out[cnt++] = j;
-            }
-            for (int f = 0; f < nc; ++f)
-              for (std::uint32_t j = cs[cj[f]]; j < cs[cj[f] + 1]; ++j) {
+            for (std::uint32_t i = cs[c]; i < cs[c + 1]; ++i) {
+              if (cnt + bound > cap) {
+                buf.resize(std::max(cnt + bound, cap + cap / 4));
+                out = buf.data();
+                cap = buf.size();
+              }
+              rs[i] = static_cast<std::uint32_t>(cnt);
+              const double xi = px[i], yi = py[i], zi = pz[i], ri = pr[i] + skin;
+              for (std::uint32_t j = i + 1; j < cs[c + 1]; ++j) {
                 const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
                 const double cut = ri + pr[j];
                 if (dx * dx + dy * dy + dz * dz < cut * cut) out[cnt++] = j;
               }
+              for (int f = 0; f < nc; ++f)
+                for (std::uint32_t j = cs[cj[f]]; j < cs[cj[f] + 1]; ++j) {
+                  const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
+                  const double cut = ri + pr[j];
+                  if (dx * dx + dy * dy + dz * dz < cut * cut) out[cnt++] = j;
+                }
+            }
           }
-        }
-    nl.pairs = cnt;
+      buf.resize(cnt);
+    }
+    std::size_t total = 0;
+    for (const auto& buf : part) total += buf.size();
+    // Grow by a quarter (not doubling): the list is most of the memory.
+    if (nl.nbr.size() < total) nl.nbr.resize(std::max(total, nl.nbr.size() + nl.nbr.size() / 4));
+    std::size_t off = 0;
+    for (std::size_t t = 0; t < part.size(); ++t) {
+      const std::size_t ix0 = gx * t / part.size(), ix1 = gx * (t + 1) / part.size();
+      for (std::uint32_t i = cs[ix0 * gy * gz]; i < cs[ix1 * gy * gz]; ++i)
+        rs[i] += static_cast<std::uint32_t>(off);
+      std::copy(part[t].begin(), part[t].end(), nl.nbr.begin() + static_cast<std::ptrdiff_t>(off));
+      off += part[t].size();
+    }
+    nl.pairs = total;
   }
   nl.row_start[n] = static_cast<std::uint32_t>(nl.pairs);
   const std::size_t m = nl.pairs;

@@ -4,13 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include <fmt/format.h>
 
 #include "core/error.h"
 #include "dem/contact_kernel.h"
+#include "dem/mesh_walls.h"
 #include "dem/neighbour.h"
 #include "dem/timestep.h"
-#include "dem/mesh_walls.h"
 
 namespace tilth::dem {
 
@@ -41,8 +43,11 @@ struct PairBatch {
   std::uint32_t i[kBatch], j[kBatch], p[kBatch];
 };
 
-template <class Rolling>
-inline double batch_forces(PairBatch& __restrict b, int count, double dt) {
+// Uniform: every contact has the pair constants `uni` (one material), so they are not
+// gathered per contact.
+template <class Rolling, bool Uniform>
+[[gnu::always_inline]] inline double batch_forces(PairBatch& __restrict b, int count, double dt,
+                           const PairConstants& uni) {
   for (int k = 0; k < count; ++k) {
     const double r = std::sqrt(b.r2[k]);
     const double inv_r = 1.0 / r;
@@ -66,13 +71,15 @@ inline double batch_forces(PairBatch& __restrict b, int count, double dt) {
                          b.vz[k] + lx * n[1] - ly * n[0]};
     const double w[3] = {b.wix[k] - b.wjx[k], b.wiy[k] - b.wjy[k], b.wiz[k] - b.wjz[k]};
     double h[3] = {b.sx[k], b.sy[k], b.sz[k]};
-    PairConstants pc;
-    pc.e_star = b.e_star[k];
-    pc.g_star = b.g_star[k];
-    pc.damp = b.damp[k];
-    pc.t_damp_ratio = b.tdr[k];
-    pc.friction = b.mu[k];
-    pc.rolling_friction = b.mu_r[k];
+    PairConstants pc = uni;
+    if constexpr (!Uniform) {
+      pc.e_star = b.e_star[k];
+      pc.g_star = b.g_star[k];
+      pc.damp = b.damp[k];
+      pc.t_damp_ratio = b.tdr[k];
+      pc.friction = b.mu[k];
+      pc.rolling_friction = b.mu_r[k];
+    }
     ContactResult c;
     contact_force<Rolling>(pc, d, r_star, m_star, n, v, w, dt, h, c);
     b.sx[k] = h[0];
@@ -94,141 +101,207 @@ inline double batch_forces(PairBatch& __restrict b, int count, double dt) {
   return max_ov;
 }
 
-// Sphere-sphere forces over the half list. Why slabs: pairs of x-slab s touch only slabs
-// s and s + 1, so even slabs then odd slabs run in parallel without write conflicts, and
-// every particle sums its contributions in the same order whatever the thread count.
-template <class Rolling>
-double pair_forces(const Model& model, State& s) {
-  const NeighbourList& nl = s.nl;
-  const PairConstants* table = model.pair_table();
-  const std::size_t nm = static_cast<std::size_t>(model.material_count());
-  const double dt = model.dt();
-  const double* __restrict x = s.x.data();
-  const double* __restrict y = s.y.data();
-  const double* __restrict z = s.z.data();
-  const double* __restrict vx = s.vx.data();
-  const double* __restrict vy = s.vy.data();
-  const double* __restrict vz = s.vz.data();
-  const double* __restrict wx = s.wx.data();
-  const double* __restrict wy = s.wy.data();
-  const double* __restrict wz = s.wz.data();
-  const double* __restrict rad = s.radius.data();
-  const double* __restrict mass = s.mass.data();
-  const std::uint16_t* mat = s.material.data();
-  const std::uint32_t* row = s.nl.row_start.data();
-  const std::uint32_t* nbr = s.nl.nbr.data();
-  double* __restrict sx = s.nl.sx.data();
-  double* __restrict sy = s.nl.sy.data();
-  double* __restrict sz = s.nl.sz.data();
-  double* __restrict fx = s.fx.data();
-  double* __restrict fy = s.fy.data();
-  double* __restrict fz = s.fz.data();
-  double* __restrict tx = s.tx.data();
-  double* __restrict ty = s.ty.data();
-  double* __restrict tz = s.tz.data();
-  const auto nslab = static_cast<std::ptrdiff_t>(nl.slab_start.size()) - 1;
-  const std::uint32_t* slab = nl.slab_start.data();
-  double max_ov = 0.0;
+// Raw restrict pointers into the state for the hot loops: through State& the compiler would
+// reload every array's address after each store (possible aliasing) and not vectorise.
+struct Arrays {
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;  // m, m/s, rad/s (n)
+  double *fx, *fy, *fz, *tx, *ty, *tz;              // N, N m (n)
+  const double *rad, *mass, *inertia;               // m, kg, kg m^2 (n)
+  const std::uint16_t* mat;                         // (n)
+  const std::uint32_t* id;                          // (n)
+  explicit Arrays(State& s)
+      : x(s.x.data()),
+        y(s.y.data()),
+        z(s.z.data()),
+        vx(s.vx.data()),
+        vy(s.vy.data()),
+        vz(s.vz.data()),
+        wx(s.wx.data()),
+        wy(s.wy.data()),
+        wz(s.wz.data()),
+        fx(s.fx.data()),
+        fy(s.fy.data()),
+        fz(s.fz.data()),
+        tx(s.tx.data()),
+        ty(s.ty.data()),
+        tz(s.tz.data()),
+        rad(s.radius.data()),
+        mass(s.mass.data()),
+        inertia(s.inertia.data()),
+        mat(s.material.data()),
+        id(s.id.data()) {}
+};
 
-#pragma omp parallel reduction(max : max_ov) if (static_cast <std::ptrdiff_t>(s.n) >= kParallelMin)
-  {
-    PairBatch b;  // per thread, on the stack: no allocation in the step
-    int count = 0;
-    // Computes the batch and adds it to the particles in gathering order.
-    auto flush = [&]() {
-      max_ov = std::max(max_ov, batch_forces<Rolling>(b, count, dt));
-      for (int k = 0; k < count; ++k) {
-        const std::uint32_t i = b.i[k], j = b.j[k], p = b.p[k];
-        sx[p] = b.sx[k];
-        sy[p] = b.sy[k];
-        sz[p] = b.sz[k];
-        fx[i] += b.fx[k];
-        fy[i] += b.fy[k];
-        fz[i] += b.fz[k];
-        fx[j] -= b.fx[k];
-        fy[j] -= b.fy[k];
-        fz[j] -= b.fz[k];
-        tx[i] += b.tix[k];
-        ty[i] += b.tiy[k];
-        tz[i] += b.tiz[k];
-        tx[j] += b.tjx[k];
-        ty[j] += b.tjy[k];
-        tz[j] += b.tjz[k];
-      }
-      count = 0;
-    };
-    for (std::ptrdiff_t phase = 0; phase < 2; ++phase) {
-#pragma omp for schedule(dynamic, 1)
-      for (std::ptrdiff_t ks = 0; ks < (nslab - phase + 1) / 2; ++ks) {
-        const std::ptrdiff_t sl = 2 * ks + phase;
-        for (std::uint32_t i = slab[sl]; i < slab[sl + 1]; ++i) {
-          const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
-          const PairConstants* prow = table + mat[i] * nm;
-          for (std::uint32_t p = row[i]; p < row[i + 1]; ++p) {
-            const std::uint32_t j = nbr[p];
-            const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-            const double rs = ri + rad[j];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            if (r2 >= rs * rs) {
-              sx[p] = sy[p] = sz[p] = 0.0;
-              continue;
-            }
-            b.dx[count] = dx;
-            b.dy[count] = dy;
-            b.dz[count] = dz;
-            b.r2[count] = r2;
-            b.ri[count] = ri;
-            b.rj[count] = rad[j];
-            b.mi[count] = mass[i];
-            b.mj[count] = mass[j];
-            b.vx[count] = vx[i] - vx[j];
-            b.vy[count] = vy[i] - vy[j];
-            b.vz[count] = vz[i] - vz[j];
-            b.wix[count] = wx[i];
-            b.wiy[count] = wy[i];
-            b.wiz[count] = wz[i];
-            b.wjx[count] = wx[j];
-            b.wjy[count] = wy[j];
-            b.wjz[count] = wz[j];
-            b.sx[count] = sx[p];
-            b.sy[count] = sy[p];
-            b.sz[count] = sz[p];
-            const PairConstants& pc = prow[mat[j]];
-            b.e_star[count] = pc.e_star;
-            b.g_star[count] = pc.g_star;
-            b.damp[count] = pc.damp;
-            b.tdr[count] = pc.t_damp_ratio;
-            b.mu[count] = pc.friction;
-            b.mu_r[count] = pc.rolling_friction;
-            b.i[count] = i;
-            b.j[count] = j;
-            b.p[count] = p;
-            if (++count == kBatch) flush();
-          }
+// Deepest sphere-sphere contact seen by a force pass when it exceeded the overlap bound
+// (named in the error message).
+struct Worst {
+  double ov = -1.0;                    // -, d / (R_i + R_j)
+  std::uint32_t a = kNone, b = kNone;  // particle ids
+};
+
+// Why several clones: the hot loops vectorise 2 doubles wide on baseline x86-64 but 4 or 8
+// wide with AVX2/AVX-512; the loader picks the clone for the CPU it runs on, so one binary
+// runs everywhere. -ffp-contract=off (CMakeLists.txt) keeps FMA out, so every clone gives
+// bitwise the same results as the baseline one.
+#if defined(__x86_64__) && defined(__gnu_linux__) && !defined(TILTH_DEM_NO_CLONES)
+#define TILTH_DEM_CLONES \
+  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
+#else
+#define TILTH_DEM_CLONES
+#endif
+
+// Sphere-sphere forces of the half-list rows [i0, i1) (one slab), added to the particles in
+// row order; returns the largest d / (R_i + R_j) and records the deepest contact in `worst`
+// when it exceeds `bound`.
+template <class Rolling, bool Uniform>
+TILTH_DEM_CLONES double slab_pairs(const Arrays& a, NeighbourList& nl, const PairConstants* table,
+                                   std::size_t nm, double dt, double bound, std::uint32_t i0,
+                                   std::uint32_t i1, PairBatch& __restrict b, Worst& worst) {
+  const double* __restrict x = a.x;
+  const double* __restrict y = a.y;
+  const double* __restrict z = a.z;
+  const double* __restrict vx = a.vx;
+  const double* __restrict vy = a.vy;
+  const double* __restrict vz = a.vz;
+  const double* __restrict wx = a.wx;
+  const double* __restrict wy = a.wy;
+  const double* __restrict wz = a.wz;
+  const double* __restrict rad = a.rad;
+  const double* __restrict mass = a.mass;
+  const std::uint16_t* __restrict mat = a.mat;
+  const std::uint32_t* __restrict row = nl.row_start.data();
+  const std::uint32_t* __restrict nbr = nl.nbr.data();
+  double* __restrict sx = nl.sx.data();
+  double* __restrict sy = nl.sy.data();
+  double* __restrict sz = nl.sz.data();
+  double* __restrict fx = a.fx;
+  double* __restrict fy = a.fy;
+  double* __restrict fz = a.fz;
+  double* __restrict tx = a.tx;
+  double* __restrict ty = a.ty;
+  double* __restrict tz = a.tz;
+  const PairConstants& uni = table[0];
+  double max_ov = 0.0;
+  int count = 0;
+  // Computes the batch and adds it to the particles in gathering order. The sums of the
+  // row particle i stay in registers while its pairs follow each other (j > i always, so
+  // no other contact of the batch writes to i meanwhile): same additions, same order.
+  auto flush = [&]() __attribute__((always_inline)) {
+    const double m = batch_forces<Rolling, Uniform>(b, count, dt, uni);
+    max_ov = std::max(max_ov, m);
+    if (m > bound && m > worst.ov) {
+      for (int k = 0; k < count; ++k)
+        if (b.ov[k] == m) {
+          worst.ov = m;
+          worst.a = a.id[b.i[k]];
+          worst.b = a.id[b.j[k]];
+          break;
         }
-        // A batch never spans two slabs (slabs of one phase run concurrently).
-        if (count > 0) flush();
+    }
+    std::uint32_t cur = b.i[0];
+    double afx = fx[cur], afy = fy[cur], afz = fz[cur];
+    double atx = tx[cur], aty = ty[cur], atz = tz[cur];
+    for (int k = 0; k < count; ++k) {
+      const std::uint32_t i = b.i[k], j = b.j[k], p = b.p[k];
+      if (i != cur) {
+        fx[cur] = afx, fy[cur] = afy, fz[cur] = afz;
+        tx[cur] = atx, ty[cur] = aty, tz[cur] = atz;
+        cur = i;
+        afx = fx[cur], afy = fy[cur], afz = fz[cur];
+        atx = tx[cur], aty = ty[cur], atz = tz[cur];
       }
+      sx[p] = b.sx[k];
+      sy[p] = b.sy[k];
+      sz[p] = b.sz[k];
+      afx += b.fx[k];
+      afy += b.fy[k];
+      afz += b.fz[k];
+      fx[j] -= b.fx[k];
+      fy[j] -= b.fy[k];
+      fz[j] -= b.fz[k];
+      atx += b.tix[k];
+      aty += b.tiy[k];
+      atz += b.tiz[k];
+      tx[j] += b.tjx[k];
+      ty[j] += b.tjy[k];
+      tz[j] += b.tjz[k];
+    }
+    fx[cur] = afx, fy[cur] = afy, fz[cur] = afz;
+    tx[cur] = atx, ty[cur] = aty, tz[cur] = atz;
+    count = 0;
+  };
+  for (std::uint32_t i = i0; i < i1; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+    const PairConstants* prow = table + mat[i] * nm;
+    for (std::uint32_t p = row[i]; p < row[i + 1]; ++p) {
+      const std::uint32_t j = nbr[p];
+      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+      const double rs = ri + rad[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      // Branch-free: every pair is written into the next slot, which only counts when the
+      // spheres touch (about a third of the list does not: a branch there mispredicts).
+      // An open pair's history is zeroed here; a touching pair's is rewritten by flush().
+      const bool touch = r2 < rs * rs;
+      const double hx = sx[p], hy = sy[p], hz = sz[p];
+      sx[p] = touch ? hx : 0.0;
+      sy[p] = touch ? hy : 0.0;
+      sz[p] = touch ? hz : 0.0;
+      b.dx[count] = dx;
+      b.dy[count] = dy;
+      b.dz[count] = dz;
+      b.r2[count] = r2;
+      b.ri[count] = ri;
+      b.rj[count] = rad[j];
+      b.mi[count] = mass[i];
+      b.mj[count] = mass[j];
+      b.vx[count] = vx[i] - vx[j];
+      b.vy[count] = vy[i] - vy[j];
+      b.vz[count] = vz[i] - vz[j];
+      b.wix[count] = wx[i];
+      b.wiy[count] = wy[i];
+      b.wiz[count] = wz[i];
+      b.wjx[count] = wx[j];
+      b.wjy[count] = wy[j];
+      b.wjz[count] = wz[j];
+      b.sx[count] = hx;
+      b.sy[count] = hy;
+      b.sz[count] = hz;
+      if constexpr (!Uniform) {
+        const PairConstants& pc = prow[mat[j]];
+        b.e_star[count] = pc.e_star;
+        b.g_star[count] = pc.g_star;
+        b.damp[count] = pc.damp;
+        b.tdr[count] = pc.t_damp_ratio;
+        b.mu[count] = pc.friction;
+        b.mu_r[count] = pc.rolling_friction;
+      }
+      b.i[count] = i;
+      b.j[count] = j;
+      b.p[count] = p;
+      count += touch ? 1 : 0;
+      if (count == kBatch) flush();
     }
   }
+  // A batch never spans two slabs (slabs of one phase run concurrently).
+  if (count > 0) flush();
   return max_ov;
 }
 
-// Sphere-plane forces (plane at rest). Serial: few particles touch the walls, and one
-// particle can touch several planes.
+// Sphere-plane forces (planes at rest) of the wall candidates [k0, k1), added after the
+// particle's sphere-sphere forces; returns the largest d / (2 R).
 template <class Rolling>
-double plane_forces(const Model& model, State& s) {
-  NeighbourList& nl = s.nl;
+double plane_range(const Model& model, const Arrays& a, NeighbourList& nl, std::size_t k0,
+                   std::size_t k1) {
   const auto& planes = model.planes();
   const double dt = model.dt();
   double max_ov = 0.0;
-  for (std::size_t k = 0; k < nl.wall_p.size(); ++k) {
+  for (std::size_t k = k0; k < k1; ++k) {
     const std::uint32_t i = nl.wall_p[k];
     const PlaneWall& pw = planes[nl.wall_w[k]];
-    const double ri = s.radius[i];
-    const double dist = (s.x[i] - pw.point.x()) * pw.normal.x() +
-                        (s.y[i] - pw.point.y()) * pw.normal.y() +
-                        (s.z[i] - pw.point.z()) * pw.normal.z();
+    const double ri = a.rad[i];
+    const double dist = (a.x[i] - pw.point.x()) * pw.normal.x() +
+                        (a.y[i] - pw.point.y()) * pw.normal.y() +
+                        (a.z[i] - pw.point.z()) * pw.normal.z();
     const double d = ri - dist;
     if (d <= 0.0) {
       nl.wsx[k] = nl.wsy[k] = nl.wsz[k] = 0.0;
@@ -236,46 +309,202 @@ double plane_forces(const Model& model, State& s) {
     }
     // Body 1 the sphere, body 2 the wall: n points from the sphere into the wall.
     const double n[3] = {-pw.normal.x(), -pw.normal.y(), -pw.normal.z()};
-    const double wxi = s.wx[i], wyi = s.wy[i], wzi = s.wz[i];
+    const double wxi = a.wx[i], wyi = a.wy[i], wzi = a.wz[i];
     const double ai = ri - 0.5 * d;  // lever arm to the middle of the overlap
-    const double v[3] = {s.vx[i] + ai * (wyi * n[2] - wzi * n[1]),
-                         s.vy[i] + ai * (wzi * n[0] - wxi * n[2]),
-                         s.vz[i] + ai * (wxi * n[1] - wyi * n[0])};
+    const double v[3] = {a.vx[i] + ai * (wyi * n[2] - wzi * n[1]),
+                         a.vy[i] + ai * (wzi * n[0] - wxi * n[2]),
+                         a.vz[i] + ai * (wxi * n[1] - wyi * n[0])};
     const double w[3] = {wxi, wyi, wzi};
     double h[3] = {nl.wsx[k], nl.wsy[k], nl.wsz[k]};
     ContactResult c;
-    contact_force<Rolling>(model.pair(s.material[i], pw.material), d, ri, s.mass[i], n, v, w, dt, h,
-                           c);
+    contact_force<Rolling>(model.pair(a.mat[i], pw.material), d, ri, a.mass[i], n, v, w, dt, h, c);
     nl.wsx[k] = h[0];
     nl.wsy[k] = h[1];
     nl.wsz[k] = h[2];
-    s.fx[i] += c.f[0];
-    s.fy[i] += c.f[1];
-    s.fz[i] += c.f[2];
-    s.tx[i] += ai * c.tt[0] + ri * c.mr[0];
-    s.ty[i] += ai * c.tt[1] + ri * c.mr[1];
-    s.tz[i] += ai * c.tt[2] + ri * c.mr[2];
+    a.fx[i] += c.f[0];
+    a.fy[i] += c.f[1];
+    a.fz[i] += c.f[2];
+    a.tx[i] += ai * c.tt[0] + ri * c.mr[0];
+    a.ty[i] += ai * c.tt[1] + ri * c.mr[1];
+    a.tz[i] += ai * c.tt[2] + ri * c.mr[2];
     max_ov = std::max(max_ov, 0.5 * d / ri);
   }
   return max_ov;
 }
 
-[[noreturn]] void overlap_failure(const Model& model, const State& s, double max_ov) {
-  // Find the deepest contact to name it.
-  std::uint32_t a = kNone, b = kNone;
-  double worst = -1.0;
-  const NeighbourList& nl = s.nl;
-  for (std::size_t i = 0; i < s.n; ++i)
-    for (std::uint32_t p = nl.row_start[i]; p < nl.row_start[i + 1]; ++p) {
-      const std::uint32_t j = nl.nbr[p];
-      const double rs = s.radius[i] + s.radius[j];
-      const double r = std::hypot(s.x[j] - s.x[i], s.y[j] - s.y[i], s.z[j] - s.z[i]);
-      if ((rs - r) / rs > worst) {
-        worst = (rs - r) / rs;
-        a = s.id[i];
-        b = s.id[j];
+// One kick (v += kick a, w likewise) then, if dt > 0, drift (x += dt v) of particles
+// [i0, i1); optionally clears f, t for the next force pass while the lines are in cache.
+struct Kick {
+  double kick = 0.0;              // s, velocity update factor (dt or dt/2)
+  double dt = 0.0;                // s, drift (0: none)
+  bool clear = false;             // zero f, t after use
+  double gx = 0, gy = 0, gz = 0;  // m/s, kick * gravity
+  double vmax2 = 0.0;             // m^2/s^2, speed bound squared
+  const float *x0 = nullptr, *y0 = nullptr, *z0 = nullptr;  // m, positions at the last build
+};
+
+// The three loop variants as separate loops (no branch inside: they vectorise).
+template <bool Drift, bool Ref, bool Clear>
+[[gnu::always_inline]] inline double kick_loop(const Arrays& a, const Kick& q, std::ptrdiff_t i0,
+                                               std::ptrdiff_t i1, int& bad) {
+  double* __restrict x = a.x;
+  double* __restrict y = a.y;
+  double* __restrict z = a.z;
+  double* __restrict vx = a.vx;
+  double* __restrict vy = a.vy;
+  double* __restrict vz = a.vz;
+  double* __restrict wx = a.wx;
+  double* __restrict wy = a.wy;
+  double* __restrict wz = a.wz;
+  double* __restrict fx = a.fx;
+  double* __restrict fy = a.fy;
+  double* __restrict fz = a.fz;
+  double* __restrict tx = a.tx;
+  double* __restrict ty = a.ty;
+  double* __restrict tz = a.tz;
+  const double* __restrict mass = a.mass;
+  const double* __restrict inertia = a.inertia;
+  const double* __restrict rad = a.rad;
+  const float* __restrict x0 = q.x0;
+  const float* __restrict y0 = q.y0;
+  const float* __restrict z0 = q.z0;
+  const double kick = q.kick, dt = q.dt, gx = q.gx, gy = q.gy, gz = q.gz, vmax2 = q.vmax2;
+  double disp2 = 0.0;
+  int b = 0;
+#pragma omp simd reduction(max : disp2) reduction(| : b)
+  for (std::ptrdiff_t i = i0; i < i1; ++i) {
+    const double im = kick / mass[i];
+    const double ii = kick / inertia[i];
+    vx[i] += fx[i] * im + gx;
+    vy[i] += fy[i] * im + gy;
+    vz[i] += fz[i] * im + gz;
+    wx[i] += tx[i] * ii;
+    wy[i] += ty[i] * ii;
+    wz[i] += tz[i] * ii;
+    const double v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
+    const double w2 = (wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]) * rad[i] * rad[i];
+    // Written so that NaN fails the test too.
+    b |= !(v2 <= vmax2 && w2 <= vmax2) ? 1 : 0;
+    if constexpr (Drift) {
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
+      if constexpr (Ref) {
+        const double dx = x[i] - static_cast<double>(x0[i]);
+        const double dy = y[i] - static_cast<double>(y0[i]);
+        const double dz = z[i] - static_cast<double>(z0[i]);
+        disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
       }
     }
+    if constexpr (Clear) {
+      fx[i] = fy[i] = fz[i] = 0.0;
+      tx[i] = ty[i] = tz[i] = 0.0;
+    }
+  }
+  bad |= b;
+  return disp2;
+}
+
+TILTH_DEM_CLONES double kick_range(const Arrays& a, const Kick& q, std::ptrdiff_t i0,
+                                   std::ptrdiff_t i1, int& bad) {
+  const bool drift = q.dt > 0.0, ref = q.x0 != nullptr;
+  if (drift && ref && q.clear) return kick_loop<true, true, true>(a, q, i0, i1, bad);
+  if (drift && q.clear) return kick_loop<true, false, true>(a, q, i0, i1, bad);
+  if (drift && ref) return kick_loop<true, true, false>(a, q, i0, i1, bad);
+  if (drift) return kick_loop<true, false, false>(a, q, i0, i1, bad);
+  if (q.clear) return kick_loop<false, false, true>(a, q, i0, i1, bad);
+  return kick_loop<false, false, false>(a, q, i0, i1, bad);
+}
+
+Kick make_kick(const Model& model, const State& s, double kick, double dt, bool clear) {
+  Kick q;
+  q.kick = kick;
+  q.dt = dt;
+  q.clear = clear;
+  q.gx = kick * model.gravity().x();
+  q.gy = kick * model.gravity().y();
+  q.gz = kick * model.gravity().z();
+  q.vmax2 = model.max_speed() * model.max_speed();
+  if (s.nl.valid && s.nl.x0.size() == s.n) {
+    q.x0 = s.nl.x0.data();
+    q.y0 = s.nl.y0.data();
+    q.z0 = s.nl.z0.data();
+  }
+  return q;
+}
+
+// Where a pass stands: overlap, worst contact, and (fused kick) displacement and trouble.
+struct PassResult {
+  double max_ov = 0.0;  // -, largest overlap fraction (pairs and planes)
+  Worst worst;
+  double disp2 = 0.0;  // m^2, largest squared displacement since the build (fused kick)
+  int bad = 0;         // speed / NaN flag of the fused kick
+};
+
+// Sphere-sphere and sphere-plane forces; with `kick`, each slab is also kicked and drifted
+// as soon as its forces are complete (fused pass, see advance()).
+// Why slabs: pairs of x-slab s touch only slabs s and s + 1, so even slabs then odd slabs
+// run in parallel without write conflicts, and every particle sums its contributions in
+// the same order whatever the thread count. After odd slab s is done, slabs s and s + 1
+// have all their forces and no pair of this pass reads them any more: they can move on.
+template <class Rolling, bool Uniform>
+PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
+  NeighbourList& nl = s.nl;
+  const Arrays a(s);
+  const PairConstants* table = model.pair_table();
+  const std::size_t nm = static_cast<std::size_t>(model.material_count());
+  const double dt = model.dt();
+  const double bound = model.spec().max_overlap_fraction;
+  const auto nslab = static_cast<std::ptrdiff_t>(nl.slab_start.size()) - 1;
+  const std::uint32_t* slab = nl.slab_start.data();
+  const std::uint32_t* wall_begin = nl.wall_p.data();
+  const std::uint32_t* wall_end = wall_begin + nl.wall_p.size();
+  // Planes, then the kick, of the particles of slab sl (all their pair forces are in).
+  auto finish = [&](std::ptrdiff_t sl, double& ov, double& disp2, int& bad) {
+    const std::uint32_t i0 = slab[sl], i1 = slab[sl + 1];
+    const auto k0 =
+        static_cast<std::size_t>(std::lower_bound(wall_begin, wall_end, i0) - wall_begin);
+    const auto k1 =
+        static_cast<std::size_t>(std::lower_bound(wall_begin, wall_end, i1) - wall_begin);
+    ov = std::max(ov, plane_range<Rolling>(model, a, nl, k0, k1));
+    if (kick) disp2 = std::max(disp2, kick_range(a, *kick, i0, i1, bad));
+  };
+  PassResult res;
+  double max_ov = 0.0, disp2 = 0.0;
+  int bad = 0;
+#pragma omp parallel reduction(max              \
+                               : max_ov, disp2) \
+    reduction(|                                 \
+              : bad) if (static_cast <std::ptrdiff_t>(s.n) >= kParallelMin)
+  {
+    PairBatch b;  // per thread, on the stack: no allocation in the step
+    Worst worst;
+    for (std::ptrdiff_t phase = 0; phase < 2; ++phase) {
+#pragma omp for schedule(dynamic, 1)
+      for (std::ptrdiff_t ks = 0; ks < (nslab - phase + 1) / 2; ++ks) {
+        const std::ptrdiff_t sl = 2 * ks + phase;
+        max_ov = std::max(max_ov, slab_pairs<Rolling, Uniform>(a, nl, table, nm, dt, bound,
+                                                               slab[sl], slab[sl + 1], b, worst));
+        if (phase == 1) {
+          if (sl == 1) finish(0, max_ov, disp2, bad);
+          finish(sl, max_ov, disp2, bad);
+          if (sl + 1 < nslab) finish(sl + 1, max_ov, disp2, bad);
+        }
+      }
+    }
+#pragma omp critical(tilth_dem_worst)
+    if (worst.ov > res.worst.ov) res.worst = worst;
+  }
+  if (nslab == 1) finish(0, max_ov, disp2, bad);
+  res.max_ov = max_ov;
+  res.disp2 = disp2;
+  res.bad = bad;
+  return res;
+}
+
+[[noreturn]] void overlap_failure(const Model& model, const State& s, const PassResult& r) {
+  // The deepest contact was recorded by the force pass (positions may have moved on since).
+  const double max_ov = r.max_ov;
   const StepEstimate est = estimate_time_step(model, s);
   throw NumericalError(
       s.time,
@@ -284,8 +513,9 @@ double plane_forces(const Model& model, State& s) {
                   "particles through each other (dt = {:.3g} s, Rayleigh time {:.3g} s, "
                   "Hertz contact time {:.3g} s); reduce dt or the wall speed",
                   max_ov, model.spec().max_overlap_fraction,
-                  worst >= max_ov * 0.999 ? fmt::format(" between particles {} and {}", a, b)
-                                          : std::string(" at a wall"),
+                  r.worst.ov >= max_ov * 0.999
+                      ? fmt::format(" between particles {} and {}", r.worst.a, r.worst.b)
+                      : std::string(" at a wall"),
                   s.time, model.dt(), est.rayleigh_time, est.hertz_time));
 }
 
@@ -313,8 +543,13 @@ double plane_forces(const Model& model, State& s) {
   throw NumericalError(s.time, "dem: blow-up detected but no particle found");
 }
 
+// Contact forces at the current positions; with `kick` (no meshes), each slab is kicked and
+// drifted by the same pass once its forces are complete. Checks the overlap bound.
+// zeroed: f and t are already zero (the last kick cleared them). stale: 1 rebuild, 0 lists
+// known fresh, -1 check.
 template <class Rolling>
-void forces_impl(const Model& model, State& s, MeshWalls* meshes, bool zeroed, int stale) {
+PassResult forces_impl(const Model& model, State& s, MeshWalls* meshes, bool zeroed, int stale,
+                       const Kick* kick) {
   if (!s.nl.valid || stale > 0 || (stale < 0 && neighbours_stale(s))) {
     rebuild_neighbours(model, s);  // also zeroes f, t
   } else if (!zeroed) {
@@ -323,103 +558,48 @@ void forces_impl(const Model& model, State& s, MeshWalls* meshes, bool zeroed, i
                                s.tx.data(), s.ty.data(), s.tz.data()};
     for (double* a : f) std::fill(a, a + n, 0.0);
   }
-  double max_ov = pair_forces<Rolling>(model, s);
-  max_ov = std::max(max_ov, plane_forces<Rolling>(model, s));
-  if (meshes) max_ov = std::max(max_ov, mesh_forces(model, s, *meshes));
-  s.max_overlap_fraction = max_ov;
-  s.forces_valid = true;
-  if (max_ov > model.spec().max_overlap_fraction) overlap_failure(model, s, max_ov);
+  const Kick* fused = meshes ? nullptr : kick;
+  PassResult r = model.material_count() == 1 ? pair_pass<Rolling, true>(model, s, fused)
+                                             : pair_pass<Rolling, false>(model, s, fused);
+  if (meshes) r.max_ov = std::max(r.max_ov, mesh_forces(model, s, *meshes));
+  s.max_overlap_fraction = r.max_ov;
+  s.forces_valid = fused == nullptr;
+  if (r.max_ov > model.spec().max_overlap_fraction) overlap_failure(model, s, r);
+  return r;
 }
 
-// zeroed: f and t are already zero (the first half kick cleared them). stale: 1 rebuild,
-// 0 lists known fresh, -1 check.
-void forces(const Model& model, State& s, MeshWalls* meshes, bool zeroed, int stale) {
+PassResult forces(const Model& model, State& s, MeshWalls* meshes, bool zeroed, int stale,
+                  const Kick* kick = nullptr) {
   switch (model.rolling()) {
     case RollingModel::kNone:
-      forces_impl<NoRolling>(model, s, meshes, zeroed, stale);
-      break;
+      return forces_impl<NoRolling>(model, s, meshes, zeroed, stale, kick);
     case RollingModel::kConstantTorque:
-      forces_impl<ConstantTorqueRolling>(model, s, meshes, zeroed, stale);
       break;
   }
+  return forces_impl<ConstantTorqueRolling>(model, s, meshes, zeroed, stale, kick);
+}
+
+// Kick and drift of every particle (static chunks); returns the largest squared
+// displacement since the last neighbour build and flags speed/NaN trouble in `bad`.
+double kick_drift(const Model& model, State& s, double kick, double dt, bool clear, int& bad) {
+  const Arrays a(s);
+  const Kick q = make_kick(model, s, kick, dt, clear);
+  const auto n = static_cast<std::ptrdiff_t>(s.n);
+  double disp2 = 0.0;
+  int b = 0;
+#pragma omp parallel reduction(max : disp2) reduction(| : b) if (n >= kParallelMin)
+  {
+    const std::ptrdiff_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+    disp2 = kick_range(a, q, n * t / nt, n * (t + 1) / nt, b);
+  }
+  bad |= b;
+  return disp2;
 }
 
 }  // namespace
 
 void compute_forces(const Model& model, State& s, MeshWalls* meshes) {
   forces(model, s, meshes, false, -1);
-}
-
-// Kick (v += kick * a, w likewise) then, if dt > 0, drift (x += dt v); returns the largest
-// squared displacement since the last neighbour build and flags speed/NaN trouble.
-// Raw restrict pointers: through State& the compiler would reload every array's address
-// after each store (possible aliasing) and could not vectorise.
-static double kick_drift(const Model& model, State& s, double kick, double dt, bool clear,
-                         int& bad) {
-  const double gx = kick * model.gravity().x(), gy = kick * model.gravity().y(),
-               gz = kick * model.gravity().z();
-  const double vmax2 = model.max_speed() * model.max_speed();
-  const auto n = static_cast<std::ptrdiff_t>(s.n);
-  double* __restrict x = s.x.data();
-  double* __restrict y = s.y.data();
-  double* __restrict z = s.z.data();
-  double* __restrict vx = s.vx.data();
-  double* __restrict vy = s.vy.data();
-  double* __restrict vz = s.vz.data();
-  double* __restrict wx = s.wx.data();
-  double* __restrict wy = s.wy.data();
-  double* __restrict wz = s.wz.data();
-  double* __restrict fx = s.fx.data();
-  double* __restrict fy = s.fy.data();
-  double* __restrict fz = s.fz.data();
-  double* __restrict tx = s.tx.data();
-  double* __restrict ty = s.ty.data();
-  double* __restrict tz = s.tz.data();
-  const double* __restrict mass = s.mass.data();
-  const double* __restrict inertia = s.inertia.data();
-  const double* __restrict rad = s.radius.data();
-  const bool have_ref = s.nl.valid && s.nl.x0.size() == s.n;
-  const float* __restrict x0 = s.nl.x0.data();
-  const float* __restrict y0 = s.nl.y0.data();
-  const float* __restrict z0 = s.nl.z0.data();
-  double disp2 = 0.0;
-  int b = 0;
-#pragma omp parallel for simd schedule(static) reduction(max      \
-                                                         : disp2) \
-    reduction(|                                                   \
-              : b) if (n >= kParallelMin)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const double im = kick / mass[i];
-    const double ii = kick / inertia[i];
-    vx[i] += fx[i] * im + gx;
-    vy[i] += fy[i] * im + gy;
-    vz[i] += fz[i] * im + gz;
-    wx[i] += tx[i] * ii;
-    wy[i] += ty[i] * ii;
-    wz[i] += tz[i] * ii;
-    const double v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
-    const double w2 = (wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]) * rad[i] * rad[i];
-    // Written so that NaN fails the test too.
-    b |= !(v2 <= vmax2 && w2 <= vmax2) ? 1 : 0;
-    if (dt > 0.0) {
-      x[i] += dt * vx[i];
-      y[i] += dt * vy[i];
-      z[i] += dt * vz[i];
-      if (have_ref) {
-        const double dx = x[i] - static_cast<double>(x0[i]);
-        const double dy = y[i] - static_cast<double>(y0[i]);
-        const double dz = z[i] - static_cast<double>(z0[i]);
-        disp2 = std::max(disp2, dx * dx + dy * dy + dz * dz);
-      }
-    }
-    if (clear) {
-      // Clear the accumulators for the next force pass while the lines are in cache.
-      fx[i] = fy[i] = fz[i] = 0.0;
-      tx[i] = ty[i] = tz[i] = 0.0;
-    }
-  }
-  bad |= b;
-  return disp2;
 }
 
 // Velocity Verlet (Swope et al. 1982), as LIGGGHTS fix nve/sphere: v += dt/2 a; x += dt v;
@@ -430,6 +610,9 @@ void step(const Model& model, State& s, MeshWalls* meshes) { advance(model, s, 1
 // Steps k and k+1 share one pass: the closing half kick of k and the opening half kick of
 // k+1 are one full kick (leapfrog form of the same scheme), so the particle arrays are
 // streamed once per step instead of twice. Velocities are synchronous at the end.
+// Without mesh walls and after_forces hook, that kick is also done inside the force pass,
+// slab by slab once a slab's forces are complete (while its particles are in cache): the
+// same operations on the same values, so the results are bitwise those of separate passes.
 void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshes) {
   advance(model, s, steps, meshes, StepHooks{});
 }
@@ -440,6 +623,7 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
   if (!s.forces_valid) forces(model, s, meshes, false, -1);
   const double dt = model.dt();
   const double h = 0.5 * dt;
+  const bool fuse = meshes == nullptr && !hooks.after_forces;
   int bad = 0;
   double disp2 = kick_drift(model, s, h, dt, true, bad);
   for (std::uint64_t k = 0; k < steps; ++k) {
@@ -448,12 +632,25 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
     ++s.steps;
     s.forces_valid = false;
     if (hooks.before_forces) hooks.before_forces(k);
-    forces(model, s, meshes, true, displacement_exceeds_skin(s.nl, disp2) ? 1 : 0);
-    if (hooks.after_forces) hooks.after_forces(k);
-    if (k + 1 < steps) {
-      disp2 = kick_drift(model, s, dt, dt, true, bad);
+    const int stale = displacement_exceeds_skin(s.nl, disp2) ? 1 : 0;
+    const bool last = k + 1 == steps;
+    if (fuse) {
+      // The kick needs the reference positions of the list this pass uses: made after a
+      // possible rebuild, inside forces_impl, hence the rebuild first.
+      if (stale) rebuild_neighbours(model, s);
+      const Kick q = last ? make_kick(model, s, h, 0.0, false) : make_kick(model, s, dt, dt, true);
+      const PassResult r = forces(model, s, meshes, true, 0, &q);
+      disp2 = r.disp2;
+      bad |= r.bad;
+      if (last) s.forces_valid = true;
     } else {
-      kick_drift(model, s, h, 0.0, false, bad);
+      forces(model, s, meshes, true, stale);
+      if (hooks.after_forces) hooks.after_forces(k);
+      if (!last) {
+        disp2 = kick_drift(model, s, dt, dt, true, bad);
+      } else {
+        kick_drift(model, s, h, 0.0, false, bad);
+      }
     }
     if (bad) speed_failure(model, s);
   }

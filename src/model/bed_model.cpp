@@ -75,6 +75,7 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
     }
 
   ms.gravity = gravity;
+  ms.max_overlap_fraction = b.max_overlap;
   ms.rolling = b.rolling == "none" ? dem::RollingModel::kNone : dem::RollingModel::kConstantTorque;
   const double fill_top =
       b.fill ? (b.fill->region ? (*b.fill->region)[1].z() : b.bin_lo.z() + b.fill->height)

@@ -192,6 +192,9 @@ SceneSpec parse_scene(const Document& doc) {
   Reader out = root.map("output", false);
   s.output.log_every =
       out.quantity_or("log_every", dim::kTime, s.output.log_every, Range::positive());
+  s.output.stats_from = out.quantity_or("stats_from", dim::kTime, 0.0, Range::non_negative());
+  if (s.output.stats_from >= s.time.end)
+    out.fail("stats_from", "must be before time.end, or the summary has no rows to average");
   if (auto frames = out.optional_map("frames")) s.output.frames = read_frames(*frames);
   out.finish();
   root.finish();

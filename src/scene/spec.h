@@ -114,6 +114,7 @@ struct FramesSpec {
 
 struct OutputSpec {
   double log_every = 0.01;  // s
+  double stats_from = 0.0;  // s: summary statistics cover the logged rows from this time on
   std::optional<FramesSpec> frames;
 };
 

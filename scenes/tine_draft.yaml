@@ -1,0 +1,52 @@
+# A flat vertical tine (100 mm wide, 10 mm thick) on a frame, pulled at 1 m/s through a
+# settled bed of the M1 soil at the working depth `depth` (issue 4). The log shows the draft
+# building up as the tine enters the bin and reaching a steady mean; summary.json averages
+# the signals over the steady part (output.stats_from).
+#   tilth prepare scenes/tine_draft.yaml           (once: fills and settles the bed)
+#   tilth run scenes/tine_draft.yaml --set depth=50mm
+tilth: 1
+name: tine_draft
+
+params:
+  depth: 100 mm
+  forward_speed: 1 m/s
+  # Top of the settled bed (99th percentile of particle tops) as `tilth prepare` reports it
+  # for this recipe; the tine's lower edge is held at surface - depth.
+  surface: 0.2117 m
+
+time:
+  end: 1.5 s
+  coupling: 1                # Bullet steps with every DEM step (4 kHz)
+
+bed:
+  dt: 2.5e-4 s               # SPEC M1
+  materials:                 # SPEC M1 (soil before the bulk-density adjustment)
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+  bin:
+    size: [1.6 m, 0.6 m, 0.4 m]   # assumption: 0.6 m wide keeps the failure zone off the walls
+    material: steel
+  fill:
+    material: soil
+    radius: 10 mm            # SPEC M1 soil sphere
+    height: 0.26 m           # lattice height that settles to about 0.2 m
+    bulk_density: 1353 kg/m^3  # SPEC M1 field bulk density, reached by the particle density
+    cube: 150 mm             # assumption: 150 mm cubes fit the 0.2 m deep strip (M1 used 300 mm)
+    settle: {energy_per_particle: 1e-7 J, max_time: 1.5 s}
+  file: ../out/beds/m1_soil_strip_1600x600.tbed
+
+machine:
+  urdf: ../models/rigs/tine.urdf
+  position: [-0.05 m, 0.3 m, $surface - $depth]   # outside the bin: the tine enters the bed
+  contacts:
+    tine: {material: steel}
+  hitch:
+    speed: $forward_speed
+    vertical: held
+
+output:
+  log_every: 5 ms
+  stats_from: 0.6 s          # the tine is 0.55 m into the bed: the steady part
