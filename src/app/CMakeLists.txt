@@ -1,4 +1,4 @@
-add_library(tilth_app_lib commands.cpp progress.cpp summary.cpp)
+add_library(tilth_app_lib commands.cpp render_command.cpp progress.cpp summary.cpp)
 target_compile_definitions(tilth_app_lib PUBLIC TILTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tilth_app_lib PUBLIC tilth_couple tilth_scene CLI11::CLI11 OpenMP::OpenMP_CXX PRIVATE tilth_warnings)
 

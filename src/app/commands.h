@@ -17,7 +17,18 @@ struct RunOptions {
   int threads = 0;  // 0: all cores
 };
 
+// tilth render STATE_FILE -o image.png [--camera] [--color] [--slab] [--width] [--height]
+struct RenderOptions {
+  std::string state;
+  std::string output = "bed.png";
+  std::string camera = "iso";
+  std::string color = "material";
+  std::string slab;  // "nx,ny,nz,lo,hi" (m), empty: everything
+  int width = 1280, height = 720;
+};
+
 int run_command(const RunOptions& options);
+int render_command(const RenderOptions& options);
 int check_command(const RunOptions& options);
 int prepare_command(const RunOptions& options);
 

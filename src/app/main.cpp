@@ -45,6 +45,16 @@ int main(int argc, char** argv) {
   add_scene_options(prepare);
   prepare->add_option("--threads", opt.threads, "worker threads (default: all cores)")
       ->check(CLI::NonNegativeNumber);
+  app::RenderOptions ropt;
+  CLI::App* render = cli.add_subcommand("render", "draw a saved bed (bed file) to a PNG image");
+  render->add_option("STATE_FILE", ropt.state, "bed file written by tilth prepare or tilth run")
+      ->required();
+  render->add_option("-o,--output", ropt.output, "PNG file to write (default bed.png)");
+  render->add_option("--camera", ropt.camera, "side, top, iso (default) or follow");
+  render->add_option("--color", ropt.color, "material (default), kind, speed or layer");
+  render->add_option("--slab", ropt.slab, "cut-away: nx,ny,nz,lo,hi in m, e.g. 0,1,0,0.15,0.25");
+  render->add_option("--width", ropt.width, "image width in pixels (default 1280)");
+  render->add_option("--height", ropt.height, "image height in pixels (default 720)");
   CLI::App* check =
       cli.add_subcommand("check", "validate a scene and print what the run will hold and cost");
   add_scene_options(check);
@@ -60,6 +70,7 @@ int main(int argc, char** argv) {
     for (const std::string& s : sets) opt.overrides.push_back(app::parse_override(s));
     if (run->parsed()) return app::run_command(opt);
     if (prepare->parsed()) return app::prepare_command(opt);
+    if (render->parsed()) return app::render_command(ropt);
     return app::check_command(opt);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';

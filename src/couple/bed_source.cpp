@@ -23,7 +23,8 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-// Mean height of the particle tops in the upper layer: the bed's surface.
+}  // namespace
+
 double surface_height(const dem::State& s) {
   if (s.n == 0) return 0.0;
   std::vector<double> top(s.n);
@@ -33,6 +34,8 @@ double surface_height(const dem::State& s) {
   std::nth_element(top.begin(), top.begin() + static_cast<long>(k), top.end());
   return top[k];
 }
+
+namespace {
 
 void measure(const model::BedModel& bed, const dem::State& s, BedReport& r) {
   r.particles = s.n;

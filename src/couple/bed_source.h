@@ -28,6 +28,10 @@ struct BedReport {
   std::size_t bytes = 0;  // memory of the state
 };
 
+// The bed's surface: the 99th percentile of the particle tops (z + r), so that a few
+// particles resting on top do not set it (m).
+double surface_height(const dem::State& bed);
+
 // True when the bed file exists and was made by this recipe (or the bed has no fill).
 bool saved_bed_usable(const model::BedModel& bed);
 

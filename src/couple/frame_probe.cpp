@@ -23,6 +23,47 @@ FrameProbe::FrameProbe(const model::Model& model, const scene::FramesSpec& spec,
   std::filesystem::create_directories(folder_);
 }
 
+render::SphereSet ParticleColouring::set(const dem::State& bed, const std::string& color,
+                                         const std::vector<std::string>& material_names) {
+  const std::size_t n = bed.n;
+  render::SphereSet s;
+  s.x = std::span<const double>(bed.x.data(), n);
+  s.y = std::span<const double>(bed.y.data(), n);
+  s.z = std::span<const double>(bed.z.data(), n);
+  s.radius = std::span<const double>(bed.radius.data(), n);
+  scalar_.resize(n);
+  if (color == "speed") {
+    for (std::size_t i = 0; i < n; ++i)
+      scalar_[i] = std::sqrt(bed.vx[i] * bed.vx[i] + bed.vy[i] * bed.vy[i] + bed.vz[i] * bed.vz[i]);
+    s.map = render::ColourMap::viridis;
+    s.label = "speed [m/s]";
+  } else if (color == "layer") {
+    // The layer each particle started in: heights remembered by id at the first frame.
+    if (start_z_.empty() && n > 0) {
+      start_z_.assign(bed.next_id, 0.0);
+      start_surface_ = *std::max_element(bed.z.begin(), bed.z.begin() + static_cast<long>(n));
+      for (std::size_t i = 0; i < n; ++i) start_z_[bed.id[i]] = bed.z[i];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      double z0 = bed.id[i] < start_z_.size() ? start_z_[bed.id[i]] : start_surface_;
+      scalar_[i] = std::min(3.0, std::floor((start_surface_ - z0) / kLayer));
+    }
+    s.map = render::ColourMap::categorical;
+    s.scalar_min = 0.0;
+    s.scalar_max = 3.0;
+    s.label = "start layer";
+    s.category_names = {"0-50 mm", "50-100 mm", "100-150 mm", "deeper"};
+  } else {
+    // material, or kind: with sphere beds every particle kind is one material.
+    for (std::size_t i = 0; i < n; ++i) scalar_[i] = bed.material[i];
+    s.map = render::ColourMap::categorical;
+    s.label = "material";
+    s.category_names = material_names;
+  }
+  s.scalar = scalar_;
+  return s;
+}
+
 render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State* bed, double time) {
   render::Frame f;
   f.width = spec_.width;
@@ -55,42 +96,9 @@ render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State*
     }
   }
   if (bed && bed->n > 0) {
-    const std::size_t n = bed->n;
-    render::SphereSet s;
-    s.x = std::span<const double>(bed->x.data(), n);
-    s.y = std::span<const double>(bed->y.data(), n);
-    s.z = std::span<const double>(bed->z.data(), n);
-    s.radius = std::span<const double>(bed->radius.data(), n);
-    scalar_.resize(n);
-    if (spec_.color == "speed") {
-      for (std::size_t i = 0; i < n; ++i)
-        scalar_[i] =
-            std::sqrt(bed->vx[i] * bed->vx[i] + bed->vy[i] * bed->vy[i] + bed->vz[i] * bed->vz[i]);
-      s.map = render::ColourMap::viridis;
-      s.label = "speed [m/s]";
-    } else if (spec_.color == "layer") {
-      if (start_z_.empty()) {
-        start_z_.assign(bed->next_id, 0.0);
-        start_surface_ = *std::max_element(bed->z.begin(), bed->z.begin() + static_cast<long>(n));
-        for (std::size_t i = 0; i < n; ++i) start_z_[bed->id[i]] = bed->z[i];
-      }
-      for (std::size_t i = 0; i < n; ++i) {
-        double z0 = bed->id[i] < start_z_.size() ? start_z_[bed->id[i]] : start_surface_;
-        scalar_[i] = std::min(3.0, std::floor((start_surface_ - z0) / kLayer));
-      }
-      s.map = render::ColourMap::categorical;
-      s.scalar_min = 0.0;
-      s.scalar_max = 3.0;
-      s.label = "start layer";
-      s.category_names = {"0-50 mm", "50-100 mm", "100-150 mm", "deeper"};
-    } else {
-      for (std::size_t i = 0; i < n; ++i) scalar_[i] = bed->material[i];
-      s.map = render::ColourMap::categorical;
-      s.label = "material";
-      for (const auto& m : model_.bed->dem->materials()) s.category_names.push_back(m.name);
-    }
-    s.scalar = scalar_;
-    f.spheres.push_back(s);
+    std::vector<std::string> names;
+    for (const auto& m : model_.bed->dem->materials()) names.push_back(m.name);
+    f.spheres.push_back(colouring_.set(*bed, spec_.color, names));
     const scene::BedSpec& b = model_.bed->spec;
     render::BoxOutline bin;
     bin.lo = b.bin_lo;

@@ -13,6 +13,20 @@
 
 namespace tilth::couple {
 
+// Colours for a bed's particles by material, speed or the depth layer they started in
+// (SPEC M2: 0-50, 50-100, 100-150 mm). Keeps the value buffer and the start heights.
+class ParticleColouring {
+ public:
+  // The returned set refers to `bed` and to this object's buffer: both must outlive it.
+  render::SphereSet set(const dem::State& bed, const std::string& color,
+                        const std::vector<std::string>& material_names);
+
+ private:
+  std::vector<double> scalar_;
+  std::vector<double> start_z_;  // m, by particle id: height when first coloured
+  double start_surface_ = 0.0;   // m
+};
+
 class FrameProbe {
  public:
   FrameProbe(const model::Model& model, const scene::FramesSpec& spec, std::string folder);
@@ -28,9 +42,7 @@ class FrameProbe {
   std::string folder_;
   std::unique_ptr<render::Renderer> renderer_;
   int written_ = 0;
-  std::vector<double> scalar_;   // per-particle colour value of the current frame
-  std::vector<double> start_z_;  // m, by particle id: height in the first frame
-  double start_surface_ = 0.0;   // m, top of the bed in the first frame
+  ParticleColouring colouring_;
 };
 
 }  // namespace tilth::couple

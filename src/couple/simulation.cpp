@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "couple/bed_source.h"
 #include "dem/step.h"
 
 namespace tilth::couple {
@@ -49,6 +50,7 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
       }
   }
   coupling_ = model.bed ? model.scene.time.coupling : 1;
+  if (bed_) surface0_ = surface_height(*bed_);
 
   columns_.push_back("t");
   if (mbd_) {
@@ -71,6 +73,9 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
         for (const char* c : {".soil_fx", ".soil_fy", ".soil_fz"}) columns_.push_back(name + c);
       }
   }
+  if (mbd_)
+    for (const scene::RollerSpec& r : model.scene.output.rollers)
+      for (const char* c : {".slip", ".sinkage"}) columns_.push_back(r.link + c);
   if (bed_)
     for (const char* c : {"bed.particles", "bed.removed", "bed.removed_mass", "bed.kinetic_energy",
                           "bed.max_overlap"})
@@ -116,6 +121,22 @@ std::vector<double> Simulation::sample() const {
         const Vec3& f = walls_->last_wrench(i).force;
         v.insert(v.end(), {f.x(), f.y(), f.z()});
       }
+  }
+  if (mbd_) {
+    const model::Machine& mc = model_.machine;
+    for (std::size_t i = 0; i < model_.roller_links.size(); ++i) {
+      const int link = model_.roller_links[i];
+      const double radius = model_.scene.output.rollers[i].radius;
+      const model::Joint& j = mc.joints[static_cast<std::size_t>(
+          mc.links[static_cast<std::size_t>(link)].parent_joint)];
+      mbd::LinkState s = mbd_->link_state(link);
+      // Slip against the forward speed: 1 - omega R / v, omega about the roller's own axis.
+      const double omega = s.w.dot(s.pose.linear() * j.axis);
+      const double travel = mbd_->hitch_speed();
+      v.push_back(std::abs(travel) > 1e-9 ? 1.0 - omega * radius / travel : 0.0);
+      // Sinkage: how far the roller's lowest point is below the bed's starting surface.
+      v.push_back(bed_ ? surface0_ - (s.pose.translation().z() - radius) : 0.0);
+    }
   }
   if (bed_) {
     v.push_back(static_cast<double>(bed_->n));

@@ -65,7 +65,8 @@ class Simulation {
   std::unique_ptr<mbd::Multibody> mbd_;
   std::unique_ptr<dem::State> bed_;
   std::unique_ptr<LinkWalls> walls_;
-  int coupling_ = 1;  // DEM steps per Bullet step
+  int coupling_ = 1;       // DEM steps per Bullet step
+  double surface0_ = 0.0;  // m, the bed's surface at the start
   long steps_ = 0;
   std::vector<std::string> columns_;
   std::unique_ptr<post::CsvLog> log_;

@@ -15,12 +15,19 @@ template <class T>
 void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp,
              std::size_t n) {
   tmp.resize(n);
-  for (std::size_t k = 0; k < n; ++k) tmp[k] = a[order[k]];
-  std::copy(tmp.begin(), tmp.begin() + static_cast<std::ptrdiff_t>(n), a.begin());
+  const T* __restrict src = a.data();
+  T* __restrict dst = tmp.data();
+  const std::uint32_t* __restrict ord = order.data();
+  const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (m >= 4096)
+  for (std::ptrdiff_t k = 0; k < m; ++k) dst[k] = src[ord[k]];
+  a.swap(tmp);
 }
 
-// Saves open contacts (non-zero history) as (id_a, id_b, s); wall contacts get
-// b = kWallBit | plane.
+// Saves open contacts (non-zero history) as (index_a, index_b, s) by the particle indices
+// before the rebuild; wall contacts get b = kWallBit | plane. Why indices, not ids: the
+// old -> new index map of a rebuild is nearly monotonic (particles keep their cells), so
+// restoring walks memory in order; an id lookup would jump at random.
 constexpr std::uint32_t kWallBit = 0x80000000u;
 
 void save_history(State& s) {
@@ -30,46 +37,92 @@ void save_history(State& s) {
   nl.saved_s.clear();
   if (!nl.valid) return;
   auto open = [](double a, double b, double c) { return a != 0.0 || b != 0.0 || c != 0.0; };
-  // Count first so the buffers are sized exactly (they are a large part of the memory).
-  std::size_t count = 0;
-  for (std::size_t k = 0; k < nl.pairs; ++k) count += open(nl.sx[k], nl.sy[k], nl.sz[k]);
-  for (std::size_t k = 0; k < nl.wall_p.size(); ++k) count += open(nl.wsx[k], nl.wsy[k], nl.wsz[k]);
-  if (nl.saved_a.capacity() < count) {
-    const std::size_t c = count + count / 8;
-    nl.saved_a.reserve(c);
-    nl.saved_b.reserve(c);
-    nl.saved_s.reserve(3 * c);
-  }
-  for (std::size_t i = 0; i < s.n; ++i) {
-    for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-      if (open(nl.sx[k], nl.sy[k], nl.sz[k])) {
-        nl.saved_a.push_back(s.id[i]);
-        nl.saved_b.push_back(s.id[nl.nbr[k]]);
-        nl.saved_s.insert(nl.saved_s.end(),
-                          {static_cast<float>(nl.sx[k]), static_cast<float>(nl.sy[k]),
-                           static_cast<float>(nl.sz[k])});
+  const std::size_t n = s.n;
+  const std::uint32_t* __restrict row = nl.row_start.data();
+  const std::uint32_t* __restrict nbr = nl.nbr.data();
+  const double* __restrict sx = nl.sx.data();
+  const double* __restrict sy = nl.sy.data();
+  const double* __restrict sz = nl.sz.data();
+  std::size_t walls = 0;
+  for (std::size_t k = 0; k < nl.wall_p.size(); ++k) walls += open(nl.wsx[k], nl.wsy[k], nl.wsz[k]);
+  // Threads take contiguous row ranges: count, then write at the prefix offsets (same
+  // buffer as a serial pass). Counting first sizes the buffers exactly (they are a large
+  // part of the memory).
+  const int nt = n >= 4096 ? std::max(1, omp_get_max_threads()) : 1;
+  std::vector<std::size_t> off(static_cast<std::size_t>(nt) + 1, 0);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nth = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t i0 = n * t / nth, i1 = n * (t + 1) / nth;
+    std::size_t c = 0;
+    for (std::size_t k = row[i0]; k < row[i1]; ++k) c += open(sx[k], sy[k], sz[k]);
+    off[t + 1] = c;
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t k = 0; k < nth; ++k) off[k + 1] += off[k];
+      const std::size_t count = off[nth] + walls;
+      if (nl.saved_a.capacity() < count) {
+        const std::size_t cap = count + count / 8;
+        nl.saved_a.reserve(cap);
+        nl.saved_b.reserve(cap);
+        nl.saved_s.reserve(3 * cap);
       }
+      nl.saved_a.resize(count);
+      nl.saved_b.resize(count);
+      nl.saved_s.resize(3 * count);
     }
+    std::uint32_t* __restrict sa = nl.saved_a.data();
+    std::uint32_t* __restrict sb = nl.saved_b.data();
+    float* __restrict ss = nl.saved_s.data();
+    std::size_t w = off[t];
+    for (std::size_t i = i0; i < i1; ++i)
+      for (std::uint32_t k = row[i]; k < row[i + 1]; ++k)
+        if (open(sx[k], sy[k], sz[k])) {
+          sa[w] = static_cast<std::uint32_t>(i);
+          sb[w] = nbr[k];
+          ss[3 * w] = static_cast<float>(sx[k]);
+          ss[3 * w + 1] = static_cast<float>(sy[k]);
+          ss[3 * w + 2] = static_cast<float>(sz[k]);
+          ++w;
+        }
   }
+  std::size_t w = off.back();
   for (std::size_t k = 0; k < nl.wall_p.size(); ++k) {
     if (open(nl.wsx[k], nl.wsy[k], nl.wsz[k])) {
-      nl.saved_a.push_back(s.id[nl.wall_p[k]]);
-      nl.saved_b.push_back(kWallBit | nl.wall_w[k]);
-      nl.saved_s.insert(nl.saved_s.end(),
-                        {static_cast<float>(nl.wsx[k]), static_cast<float>(nl.wsy[k]),
-                         static_cast<float>(nl.wsz[k])});
+      nl.saved_a[w] = nl.wall_p[k];
+      nl.saved_b[w] = kWallBit | nl.wall_w[k];
+      nl.saved_s[3 * w] = static_cast<float>(nl.wsx[k]);
+      nl.saved_s[3 * w + 1] = static_cast<float>(nl.wsy[k]);
+      nl.saved_s[3 * w + 2] = static_cast<float>(nl.wsz[k]);
+      ++w;
     }
   }
 }
 
-void restore_history(State& s) {
+// new_of_old: index before the rebuild -> index after it, or kNone (removed).
+void restore_history(State& s, const std::uint32_t* new_of_old) {
   NeighbourList& nl = s.nl;
-  for (std::size_t c = 0; c < nl.saved_a.size(); ++c) {
-    const std::uint32_t ia = nl.index_of_id[nl.saved_a[c]];
+  // Raw pointers: the stores into the history would otherwise make the compiler reload
+  // every vector's data pointer in the loop.
+  const std::uint32_t* __restrict a = nl.saved_a.data();
+  const std::uint32_t* __restrict b = nl.saved_b.data();
+  const float* __restrict hs = nl.saved_s.data();
+  const std::uint32_t* __restrict row = nl.row_start.data();
+  const std::uint32_t* __restrict nbr = nl.nbr.data();
+  double* __restrict sx = nl.sx.data();
+  double* __restrict sy = nl.sy.data();
+  double* __restrict sz = nl.sz.data();
+  const auto count = static_cast<std::ptrdiff_t>(nl.saved_a.size());
+  // Each saved contact names a different list entry: the contacts restore in parallel.
+#pragma omp parallel for schedule(static) if (count >= 4096)
+  for (std::ptrdiff_t c = 0; c < count; ++c) {
+    const std::uint32_t ia = new_of_old[a[c]];
     if (ia == kNone) continue;
-    const double h[3] = {nl.saved_s[3 * c], nl.saved_s[3 * c + 1], nl.saved_s[3 * c + 2]};
-    if (nl.saved_b[c] & kWallBit) {
-      const auto w = static_cast<std::uint16_t>(nl.saved_b[c] & ~kWallBit);
+    const double h[3] = {hs[3 * c], hs[3 * c + 1], hs[3 * c + 2]};
+    if (b[c] & kWallBit) {
+      const auto w = static_cast<std::uint16_t>(b[c] & ~kWallBit);
       auto it = std::lower_bound(nl.wall_p.begin(), nl.wall_p.end(), ia);
       for (; it != nl.wall_p.end() && *it == ia; ++it) {
         const auto k = static_cast<std::size_t>(it - nl.wall_p.begin());
@@ -83,7 +136,7 @@ void restore_history(State& s) {
       continue;
     }
     std::uint32_t i = ia;
-    std::uint32_t j = nl.index_of_id[nl.saved_b[c]];
+    std::uint32_t j = new_of_old[b[c]];
     if (j == kNone) continue;
     // The history is defined for the pair (first, second); swapping flips its sign.
     double sign = 1.0;
@@ -91,23 +144,30 @@ void restore_history(State& s) {
       std::swap(i, j);
       sign = -1.0;
     }
-    for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-      if (nl.nbr[k] == j) {
-        nl.sx[k] = sign * h[0];
-        nl.sy[k] = sign * h[1];
-        nl.sz[k] = sign * h[2];
+    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+      if (nbr[k] == j) {
+        sx[k] = sign * h[0];
+        sy[k] = sign * h[1];
+        sz[k] = sign * h[2];
         break;
       }
     }
   }
 }
 
-// Drops particles outside the domain (counted as removed), keeping the order of the rest.
-void remove_outside(const Model& model, State& s) {
+// Drops particles outside the domain (counted as removed), keeping the order of the rest;
+// kept[i] gets the new index of particle i, or kNone.
+void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& kept) {
   const Box& d = model.domain();
   const std::size_t before = s.n;
-  s.removed_mass +=
-      s.remove_where([&](std::size_t i) { return !d.contains(s.x[i], s.y[i], s.z[i]); });
+  kept.resize(before);
+  std::uint32_t next = 0;
+  // remove_where asks once per particle, in index order.
+  s.removed_mass += s.remove_where([&](std::size_t i) {
+    const bool out = !d.contains(s.x[i], s.y[i], s.z[i]);
+    kept[i] = out ? kNone : next++;
+    return out;
+  });
   s.removed += before - s.n;
 }
 
@@ -137,18 +197,38 @@ bool displacement_exceeds_skin(const NeighbourList& nl, double max_disp2) {
 void rebuild_neighbours(const Model& model, State& s) {
   NeighbourList& nl = s.nl;
   save_history(s);
-  remove_outside(model, s);
+  // index_of_id serves as scratch: index before the rebuild -> index after the removal.
+  remove_outside(model, s, nl.index_of_id);
   const std::size_t n = s.n;
 
   double rmin = std::numeric_limits<double>::max();
   double rmax = 0.0;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
   Vec3 hi = -lo;
-  for (std::size_t i = 0; i < n; ++i) {
-    rmin = std::min(rmin, s.radius[i]);
-    rmax = std::max(rmax, s.radius[i]);
-    lo = lo.cwiseMin(Vec3(s.x[i], s.y[i], s.z[i]));
-    hi = hi.cwiseMax(Vec3(s.x[i], s.y[i], s.z[i]));
+  {
+    // min/max are exact: the same result on any number of threads.
+    const double* __restrict px = s.x.data();
+    const double* __restrict py = s.y.data();
+    const double* __restrict pz = s.z.data();
+    const double* __restrict pr = s.radius.data();
+    double lx = lo.x(), ly = lo.y(), lz = lo.z(), hx = hi.x(), hy = hi.y(), hz = hi.z();
+    const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for simd schedule(static) reduction(min                 \
+                                                         : rmin, lx, ly, lz) \
+    reduction(max                                                            \
+              : rmax, hx, hy, hz) if (m >= 4096)
+    for (std::ptrdiff_t i = 0; i < m; ++i) {
+      rmin = std::min(rmin, pr[i]);
+      rmax = std::max(rmax, pr[i]);
+      lx = std::min(lx, px[i]);
+      ly = std::min(ly, py[i]);
+      lz = std::min(lz, pz[i]);
+      hx = std::max(hx, px[i]);
+      hy = std::max(hy, py[i]);
+      hz = std::max(hz, pz[i]);
+    }
+    lo = Vec3(lx, ly, lz);
+    hi = Vec3(hx, hy, hz);
   }
   if (n == 0) {
     lo = hi = Vec3::Zero();
@@ -180,14 +260,22 @@ void rebuild_neighbours(const Model& model, State& s) {
   // Counting sort by cell (stable), cell id = (ix * gy + iy) * gz + iz.
   nl.cell_of.resize(n);
   nl.cell_start.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    auto ix = std::min(static_cast<std::size_t>((s.x[i] - lo.x()) * inv), gx - 1);
-    auto iy = std::min(static_cast<std::size_t>((s.y[i] - lo.y()) * inv), gy - 1);
-    auto iz = std::min(static_cast<std::size_t>((s.z[i] - lo.z()) * inv), gz - 1);
-    const auto c = static_cast<std::uint32_t>((ix * gy + iy) * gz + iz);
-    nl.cell_of[i] = c;
-    ++nl.cell_start[c + 1];
+  {
+    const double* __restrict px = s.x.data();
+    const double* __restrict py = s.y.data();
+    const double* __restrict pz = s.z.data();
+    std::uint32_t* __restrict co = nl.cell_of.data();
+    const double lx = lo.x(), ly = lo.y(), lz = lo.z();
+    const auto np = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (np >= 4096)
+    for (std::ptrdiff_t i = 0; i < np; ++i) {
+      auto ix = std::min(static_cast<std::size_t>((px[i] - lx) * inv), gx - 1);
+      auto iy = std::min(static_cast<std::size_t>((py[i] - ly) * inv), gy - 1);
+      auto iz = std::min(static_cast<std::size_t>((pz[i] - lz) * inv), gz - 1);
+      co[i] = static_cast<std::uint32_t>((ix * gy + iy) * gz + iz);
+    }
   }
+  for (std::size_t i = 0; i < n; ++i) ++nl.cell_start[nl.cell_of[i] + 1];
   for (std::size_t c = 0; c < ncell; ++c) nl.cell_start[c + 1] += nl.cell_start[c];
   nl.order.resize(n);
   {
@@ -204,8 +292,10 @@ void rebuild_neighbours(const Model& model, State& s) {
     for (std::size_t k = 0; k < n; ++k) nl.cell_of[k] = s.material[nl.order[k]];
     for (std::size_t k = 0; k < n; ++k) s.material[k] = static_cast<std::uint16_t>(nl.cell_of[k]);
   }
-  nl.index_of_id.assign(s.next_id, kNone);
-  for (std::size_t i = 0; i < n; ++i) nl.index_of_id[s.id[i]] = static_cast<std::uint32_t>(i);
+  // index before the rebuild -> index after it: compose the removal with the sort.
+  for (std::size_t k = 0; k < n; ++k) nl.cell_of[nl.order[k]] = static_cast<std::uint32_t>(k);
+  for (std::uint32_t& k : nl.index_of_id)
+    if (k != kNone) k = nl.cell_of[k];
 
   // Forward cell offsets: the 13 of the 26 neighbours with a larger linear index.
   int fwd[13][3];
@@ -298,7 +388,7 @@ void rebuild_neighbours(const Model& model, State& s) {
     std::size_t total = 0;
     for (const auto& buf : part) total += buf.size();
     // Grow by a quarter (not doubling): the list is most of the memory.
-    if (nl.nbr.size() < total) nl.nbr.resize(std::max(total, nl.nbr.size() + nl.nbr.size() / 4));
+    if (nl.nbr.size() < total) nl.nbr.resize(total + total / 8);
     std::size_t off = 0;
     for (std::size_t t = 0; t < part.size(); ++t) {
       const std::size_t ix0 = gx * t / part.size(), ix1 = gx * (t + 1) / part.size();
@@ -323,34 +413,79 @@ void rebuild_neighbours(const Model& model, State& s) {
   // Plane-wall candidates.
   nl.wall_p.clear();
   nl.wall_w.clear();
-  const auto& planes = model.planes();
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t w = 0; w < planes.size(); ++w) {
+  {
+    const auto& planes = model.planes();
+    const double* __restrict px = s.x.data();
+    const double* __restrict py = s.y.data();
+    const double* __restrict pz = s.z.data();
+    const double* __restrict pr = s.radius.data();
+    const std::size_t np = planes.size();
+    auto near = [&](std::size_t i, std::size_t w) {
       const PlaneWall& p = planes[w];
-      const double dist = (s.x[i] - p.point.x()) * p.normal.x() +
-                          (s.y[i] - p.point.y()) * p.normal.y() +
-                          (s.z[i] - p.point.z()) * p.normal.z();
-      if (dist < s.radius[i] + skin) {
-        nl.wall_p.push_back(static_cast<std::uint32_t>(i));
-        nl.wall_w.push_back(static_cast<std::uint16_t>(w));
+      const double dist = (px[i] - p.point.x()) * p.normal.x() +
+                          (py[i] - p.point.y()) * p.normal.y() +
+                          (pz[i] - p.point.z()) * p.normal.z();
+      return dist < pr[i] + skin;
+    };
+    // Threads count their particle ranges' candidates, then write them at the prefix
+    // offsets: the serial order (particle, then plane) whatever the thread count.
+    const int nt = n >= 4096 ? std::max(1, omp_get_max_threads()) : 1;
+    std::vector<std::size_t> off(static_cast<std::size_t>(nt) + 1, 0);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const auto nth = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t i0 = n * t / nth, i1 = n * (t + 1) / nth;
+      std::size_t c = 0;
+      for (std::size_t i = i0; i < i1; ++i)
+        for (std::size_t w = 0; w < np; ++w) c += near(i, w);
+      off[t + 1] = c;
+#pragma omp barrier
+#pragma omp single
+      {
+        for (std::size_t k = 0; k < nth; ++k) off[k + 1] += off[k];
+        nl.wall_p.resize(off[nth]);
+        nl.wall_w.resize(off[nth]);
       }
+      std::size_t k = off[t];
+      for (std::size_t i = i0; i < i1; ++i)
+        for (std::size_t w = 0; w < np; ++w)
+          if (near(i, w)) {
+            nl.wall_p[k] = static_cast<std::uint32_t>(i);
+            nl.wall_w[k] = static_cast<std::uint16_t>(w);
+            ++k;
+          }
     }
+  }
   nl.wsx.assign(nl.wall_p.size(), 0.0);
   nl.wsy.assign(nl.wall_p.size(), 0.0);
   nl.wsz.assign(nl.wall_p.size(), 0.0);
 
-  restore_history(s);
+  restore_history(s, nl.index_of_id.data());
 
   nl.x0.resize(n);
   nl.y0.resize(n);
   nl.z0.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    nl.x0[i] = static_cast<float>(s.x[i]);
-    nl.y0[i] = static_cast<float>(s.y[i]);
-    nl.z0[i] = static_cast<float>(s.z[i]);
-  }
   // Forces are per index: they no longer match the permuted particles.
-  for (auto* v : {&s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz}) v->assign(n, 0.0);
+  for (auto* v : {&s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz}) v->resize(n);
+  {
+    const double* __restrict px = s.x.data();
+    const double* __restrict py = s.y.data();
+    const double* __restrict pz = s.z.data();
+    float* __restrict x0 = nl.x0.data();
+    float* __restrict y0 = nl.y0.data();
+    float* __restrict z0 = nl.z0.data();
+    double* __restrict f[6] = {s.fx.data(), s.fy.data(), s.fz.data(),
+                               s.tx.data(), s.ty.data(), s.tz.data()};
+    const auto np = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for simd schedule(static) if (np >= 4096)
+    for (std::ptrdiff_t i = 0; i < np; ++i) {
+      x0[i] = static_cast<float>(px[i]);
+      y0[i] = static_cast<float>(py[i]);
+      z0[i] = static_cast<float>(pz[i]);
+      f[0][i] = f[1][i] = f[2][i] = f[3][i] = f[4][i] = f[5][i] = 0.0;
+    }
+  }
   s.forces_valid = false;
   nl.valid = true;
   ++nl.builds;

@@ -2,6 +2,7 @@
 #include "dem/step.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include <omp.h>
@@ -47,7 +48,7 @@ struct PairBatch {
 // gathered per contact.
 template <class Rolling, bool Uniform>
 [[gnu::always_inline]] inline double batch_forces(PairBatch& __restrict b, int count, double dt,
-                           const PairConstants& uni) {
+                                                  const PairConstants& uni) {
   for (int k = 0; k < count; ++k) {
     const double r = std::sqrt(b.r2[k]);
     const double inv_r = 1.0 / r;
@@ -198,36 +199,24 @@ TILTH_DEM_CLONES double slab_pairs(const Arrays& a, NeighbourList& nl, const Pai
           break;
         }
     }
-    std::uint32_t cur = b.i[0];
-    double afx = fx[cur], afy = fy[cur], afz = fz[cur];
-    double atx = tx[cur], aty = ty[cur], atz = tz[cur];
     for (int k = 0; k < count; ++k) {
       const std::uint32_t i = b.i[k], j = b.j[k], p = b.p[k];
-      if (i != cur) {
-        fx[cur] = afx, fy[cur] = afy, fz[cur] = afz;
-        tx[cur] = atx, ty[cur] = aty, tz[cur] = atz;
-        cur = i;
-        afx = fx[cur], afy = fy[cur], afz = fz[cur];
-        atx = tx[cur], aty = ty[cur], atz = tz[cur];
-      }
       sx[p] = b.sx[k];
       sy[p] = b.sy[k];
       sz[p] = b.sz[k];
-      afx += b.fx[k];
-      afy += b.fy[k];
-      afz += b.fz[k];
+      fx[i] += b.fx[k];
+      fy[i] += b.fy[k];
+      fz[i] += b.fz[k];
       fx[j] -= b.fx[k];
       fy[j] -= b.fy[k];
       fz[j] -= b.fz[k];
-      atx += b.tix[k];
-      aty += b.tiy[k];
-      atz += b.tiz[k];
+      tx[i] += b.tix[k];
+      ty[i] += b.tiy[k];
+      tz[i] += b.tiz[k];
       tx[j] += b.tjx[k];
       ty[j] += b.tjy[k];
       tz[j] += b.tjz[k];
     }
-    fx[cur] = afx, fy[cur] = afy, fz[cur] = afz;
-    tx[cur] = atx, ty[cur] = aty, tz[cur] = atz;
     count = 0;
   };
   for (std::uint32_t i = i0; i < i1; ++i) {
@@ -243,9 +232,11 @@ TILTH_DEM_CLONES double slab_pairs(const Arrays& a, NeighbourList& nl, const Pai
       // An open pair's history is zeroed here; a touching pair's is rewritten by flush().
       const bool touch = r2 < rs * rs;
       const double hx = sx[p], hy = sy[p], hz = sz[p];
-      sx[p] = touch ? hx : 0.0;
-      sy[p] = touch ? hy : 0.0;
-      sz[p] = touch ? hz : 0.0;
+      // An integer mask, not a select: the compiler turns a select back into a branch.
+      const std::uint64_t keep = 0 - static_cast<std::uint64_t>(touch);
+      sx[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hx) & keep);
+      sy[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hy) & keep);
+      sz[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hz) & keep);
       b.dx[count] = dx;
       b.dy[count] = dy;
       b.dz[count] = dz;

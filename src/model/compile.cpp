@@ -212,6 +212,32 @@ Model compile(const scene::SceneSpec& s) {
   m.scene = s;
   if (s.machine) compile_machine(m, s);
   if (s.bed) m.bed = compile_bed(*s.bed, s.gravity);
+  if (s.output.frames) {
+    // Model only what a scene needs: a colouring by state the scene does not carry is an
+    // error, not a silent fallback.
+    const scene::FramesSpec& f = *s.output.frames;
+    if (f.color == "liquid" || f.color == "bond")
+      throw InputError(f.color_where,
+                       fmt::format("output.frames.color: '{}' needs a bed with {}, which this "
+                                   "scene does not have",
+                                   f.color, f.color == "liquid" ? "liquid" : "bonds"));
+    if (f.color != "material" && !s.bed)
+      throw InputError(f.color_where,
+                       "output.frames.color colours particles: this scene has no bed");
+  }
+  for (const scene::RollerSpec& r : s.output.rollers) {
+    if (!m.has_machine()) throw InputError(r.where, "output.rollers needs a machine");
+    int l = link_or_fail(m.machine, r.link, r.where);
+    if (m.machine.links[static_cast<std::size_t>(l)].parent_joint < 0 ||
+        !m.machine
+             .joints[static_cast<std::size_t>(
+                 m.machine.links[static_cast<std::size_t>(l)].parent_joint)]
+             .is_angular())
+      throw InputError(
+          r.where,
+          fmt::format("link '{}' does not turn on a revolute joint: it cannot roll", r.link));
+    m.roller_links.push_back(l);
+  }
   if (m.bed && m.has_machine()) {
     // Bullet steps every `coupling` DEM steps.
     m.scene.time.mbd_dt = s.time.coupling * m.bed->dem->dt();

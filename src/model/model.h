@@ -50,7 +50,8 @@ struct Model {
   std::vector<double> loop_gap0;       // m, each loop's gap at t = 0
 
   std::optional<BedModel> bed;
-  std::vector<CoupledLink> coupled;  // the granular bed, when the scene has one
+  std::vector<CoupledLink> coupled;
+  std::vector<int> roller_links;  // URDF link of each scene output.rollers entry  // the granular bed, when the scene has one
 
   bool has_machine() const { return scene.machine.has_value(); }
   long mbd_steps() const;

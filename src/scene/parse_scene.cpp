@@ -148,6 +148,7 @@ FramesSpec read_frames(Reader r) {
     f.camera = r.choice("camera", {"side", "top", "iso", "follow"}, f.camera);
   }
   f.fov = r.quantity_or("fov", dim::kAngle, f.fov, Range::between(0.01, 3.0));
+  f.color_where = r.has("color") ? r.where("color") : r.where();
   f.color = r.choice("color", {"material", "kind", "layer", "liquid", "speed", "bond"}, f.color);
   if (auto slab = r.optional_map("slab")) {
     f.slab_normal = slab->vec3_or("normal", dim::kNone, f.slab_normal);
@@ -192,6 +193,11 @@ SceneSpec parse_scene(const Document& doc) {
   Reader out = root.map("output", false);
   s.output.log_every =
       out.quantity_or("log_every", dim::kTime, s.output.log_every, Range::positive());
+  for (auto& [name, rr] : out.named_maps("rollers")) {
+    s.output.rollers.push_back(
+        {name, rr.where(), rr.quantity("radius", dim::kLength, Range::positive())});
+    rr.finish();
+  }
   s.output.stats_from = out.quantity_or("stats_from", dim::kTime, 0.0, Range::non_negative());
   if (s.output.stats_from >= s.time.end)
     out.fail("stats_from", "must be before time.end, or the summary has no rows to average");

@@ -108,11 +108,20 @@ struct FramesSpec {
   Vec3 up = Vec3::UnitZ();         // (explicit camera)
   double fov = 0.6108652;          // rad, vertical field of view (35 deg)
   std::string color = "material";  // particles: material, kind, layer, liquid, speed, bond
+  SourceLocation color_where;
   std::optional<std::array<double, 2>> slab;  // m, cut-away: particles with lo <= n.c <= hi
   Vec3 slab_normal = Vec3::UnitY();
 };
 
+// A rolling part (roller, wheel) whose slip and sinkage are logged.
+struct RollerSpec {
+  std::string link;
+  SourceLocation where;
+  double radius = 0.0;  // m, rolling radius about the link's joint axis
+};
+
 struct OutputSpec {
+  std::vector<RollerSpec> rollers;
   double log_every = 0.01;  // s
   double stats_from = 0.0;  // s: summary statistics cover the logged rows from this time on
   std::optional<FramesSpec> frames;
