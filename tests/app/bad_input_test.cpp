@@ -363,8 +363,7 @@ TEST(BadInputBase, ValidSceneChecksClean) {
   ASSERT_TRUE(o.exited) << "signal " << o.signal;
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("param     crank_speed = 180 rpm"), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("time      end 0.05 s: 50 steps of 0.001 s"), std::string::npos)
-      << o.out;
+  EXPECT_NE(o.out.find("time      end 0.05 s: 50 steps of 0.001 s"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("\nok\n"), std::string::npos) << o.out;
 }
 

@@ -135,5 +135,47 @@ TEST(Coupling, ImpulseBetweenBedAndLinksBalancesForEveryCouplingInterval) {
   }
 }
 
+// A sled (the block floating under a down-force) dragged over the bed: its vertical motion
+// answers the soil, so the coupling interval k matters in principle. For small k the mean
+// draft and the load the soil carries must not depend on it.
+TEST(Coupling, SledDraftDoesNotDependOnTheCouplingIntervalWhenItIsSmall) {
+  TempDir dir;
+  std::string path = dir.write("s.yaml", scene("block.urdf", R"(  position: [0.12 m, 0.2 m, 0.5 m]
+  contacts: {block: {material: steel}}
+  hitch: {speed: 0.5 m/s, vertical: float, down_force: 100 N})",
+                                               "time: {end: 0.6 s, coupling: 1}"));
+  model::Model probe = testing::compile_scene(path, {{"bed.bin.size", "[0.7 m, 0.4 m, 0.3 m]"}});
+  couple::BedReport report;
+  auto settled = couple::prepare_bed(*probe.bed, report);
+  double top = 0.0;
+  for (std::size_t i = 0; i < settled->n; ++i)
+    top = std::max(top, settled->z[i] + settled->radius[i]);
+  std::vector<double> draft, load;
+  for (int k : {1, 2, 4}) {
+    model::Model m =
+        testing::compile_scene(path, {{"bed.bin.size", "[0.7 m, 0.4 m, 0.3 m]"},
+                                      {"time.coupling", std::to_string(k)},
+                                      {"machine.position.2", fmt::format("{} m", top + 0.003)}});
+    couple::Simulation sim(m, "", std::make_unique<dem::State>(*settled));
+    sim.advance(0.25);
+    couple::SignalStats d, fz;
+    sim.on_row = [&](const std::vector<double>&) {
+      d.add(sim.machine().hitch_draft());
+      fz.add(sim.walls()->last_wrench(0).force.z());
+    };
+    sim.advance(0.6);
+    draft.push_back(d.mean());
+    load.push_back(fz.mean());
+    fmt::print(
+        "sled, k = {}: mean draft {:.2f} N, soil load {:.2f} N (weight + down-force {:.2f} N)\n", k,
+        d.mean(), fz.mean(), m.machine.total_mass() * 9.81 + 100.0);
+  }
+  for (std::size_t i = 1; i < draft.size(); ++i) {
+    EXPECT_NEAR(draft[i], draft[0], 0.05 * draft[0]);
+    EXPECT_NEAR(load[i], load[0], 0.01 * load[0]);
+  }
+  EXPECT_GT(draft[0], 50.0);
+}
+
 }  // namespace
 }  // namespace tilth

@@ -1,0 +1,58 @@
+// tilth render on a saved bed file, through the real binary with DISPLAY unset.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "dem/bed.h"
+#include "render/image.h"
+#include "support/scene_fixture.h"
+
+namespace tilth {
+namespace {
+
+int run(const std::string& args) {
+  std::string cmd = "env -u DISPLAY " + std::string(TILTH_BIN) + " " + args + " > /dev/null 2>&1";
+  int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::uint8_t* pixel(const render::Image& img, int x, int y) {
+  return &img.rgb[static_cast<std::size_t>(3 * (y * img.width + x))];
+}
+
+TEST(RenderCommand, DrawsASavedBedAndCutsItWithASlab) {
+  testing::TempDir dir;
+  dem::State s;
+  s.add_sphere(Vec3(0.0, 0.0, 0.1), 0.05, 2300.0, 0);
+  std::string bed = (dir.path() / "one.tbed").string();
+  dem::save_bed(s, bed);
+  std::string png = (dir.path() / "one.png").string();
+  ASSERT_EQ(run("render " + bed + " -o " + png + " --width 200 --height 120 --camera side"), 0);
+  render::Image img = render::read_png(png);
+  EXPECT_EQ(img.width, 200);
+  EXPECT_EQ(img.height, 120);
+  const std::uint8_t* corner = pixel(img, 199, 60);
+  const std::uint8_t* centre = pixel(img, 100, 60);
+  // The framing puts the sphere in the middle: its pixel differs from the background.
+  EXPECT_GT(std::abs(centre[0] - corner[0]) + std::abs(centre[1] - corner[1]) +
+                std::abs(centre[2] - corner[2]),
+            60);
+  // A slab that leaves the sphere out shows the background where it was.
+  ASSERT_EQ(run("render " + bed + " -o " + png +
+                " --width 200 --height 120 --camera side --slab 0,1,0,0.5,0.6"),
+            0);
+  img = render::read_png(png);
+  const std::uint8_t* empty = pixel(img, 100, 60);
+  EXPECT_EQ(empty[0], corner[0]);
+  EXPECT_EQ(empty[1], corner[1]);
+  EXPECT_EQ(empty[2], corner[2]);
+  // Bad options are bad input.
+  EXPECT_EQ(run("render " + bed + " --slab 0,0,0,1,2"), 2);
+  EXPECT_EQ(run("render " + bed + " --color liquid"), 2);
+  EXPECT_EQ(run("render " + (dir.path() / "missing.tbed").string()), 2);
+}
+
+}  // namespace
+}  // namespace tilth
