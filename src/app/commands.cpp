@@ -234,6 +234,9 @@ int run_command(const RunOptions& opt) {
     progress.finish();
     summary.set_run(sim, seconds_since(t0));
     summary.write("failed", e.what());
+    // DESIGN: a numerical failure leaves a last snapshot for inspection (tilth render).
+    if (std::string snap = sim.write_snapshot("failure"); !snap.empty())
+      std::cerr << fmt::format("tilth: the bed at the failure is in {}\n", snap);
     std::cerr << fmt::format("tilth: outputs so far are in {}/\n", out.string());
     throw;
   }

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
 #include "couple/bed_source.h"
+#include "dem/bed.h"
 #include "dem/step.h"
 
 namespace tilth::couple {
@@ -85,6 +87,9 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
   const double base = model.base_dt();
   // Why round: intervals are multiples of the step in practice; rounding avoids drift.
   log_every_steps_ = std::max(1L, std::lround(model.scene.output.log_every / base));
+  out_dir_ = out_dir;
+  if (!out_dir.empty() && bed_ && model.scene.output.snapshot_every > 0.0)
+    snapshot_every_steps_ = std::max(1L, std::lround(model.scene.output.snapshot_every / base));
   if (!out_dir.empty() && model.scene.output.frames) {
     const scene::FramesSpec& fs = *model.scene.output.frames;
     frames_ = std::make_unique<FrameProbe>(model, fs, out_dir + "/frames");
@@ -163,10 +168,23 @@ void Simulation::probes() {
     log_row();
     next_log_step_ += log_every_steps_;
   }
+  if (snapshot_every_steps_ > 0 && steps_ >= next_snapshot_step_) {
+    write_snapshot(fmt::format("{:06d}", steps_ / snapshot_every_steps_));
+    next_snapshot_step_ += snapshot_every_steps_;
+  }
   if (frames_ && steps_ >= next_frame_step_) {
     frames_->write(mbd_.get(), bed_.get(), time(), steps_ / frame_every_steps_);
     next_frame_step_ += frame_every_steps_;
   }
+}
+
+std::string Simulation::write_snapshot(const std::string& name) const {
+  if (!bed_ || out_dir_.empty()) return {};
+  std::filesystem::path dir = std::filesystem::path(out_dir_) / "snapshots";
+  std::filesystem::create_directories(dir);
+  std::string path = (dir / (name + ".tbed")).string();
+  dem::save_bed(*bed_, path);
+  return path;
 }
 
 void Simulation::step() {

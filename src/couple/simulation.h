@@ -52,6 +52,9 @@ class Simulation {
   // Statistics per logged column (same order as columns()), over the logged rows.
   const std::vector<SignalStats>& stats() const { return stats_; }
   int frames_written() const { return frames_ ? frames_->written() : 0; }
+  // Saves the bed as DIR/snapshots/NAME.tbed (readable by tilth render); "" when no bed or
+  // no output folder. Used for the scene's snapshots and for a last look after a failure.
+  std::string write_snapshot(const std::string& name) const;
   // Called after every logged row with the row's values (tests, progress display).
   std::function<void(const std::vector<double>&)> on_row;
 
@@ -74,6 +77,9 @@ class Simulation {
   std::unique_ptr<FrameProbe> frames_;
   long next_log_step_ = 0;
   long log_every_steps_ = 1;
+  std::string out_dir_;
+  long next_snapshot_step_ = 0;
+  long snapshot_every_steps_ = 0;
   long next_frame_step_ = 0;
   long frame_every_steps_ = 0;
 };

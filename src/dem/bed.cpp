@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 
@@ -185,7 +186,9 @@ void save_bed(const State& s, const std::string& path) {
   for (const auto* v :
        {&s.radius, &s.mass, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
     put_array(b, *v, n);
-  std::ofstream out(path, std::ios::binary);
+  // Written under a temporary name and renamed: a killed save never leaves half a bed.
+  const std::string tmp = path + ".tmp";
+  std::ofstream out(tmp, std::ios::binary);
   if (!out) throw InputError({path}, "cannot write bed file");
   out.write(kMagic, sizeof(kMagic));
   const std::uint32_t version = kBedFormatVersion;
@@ -195,7 +198,9 @@ void save_bed(const State& s, const std::string& path) {
   out.write(b.data(), static_cast<std::streamsize>(b.size()));
   const std::uint64_t sum = fnv1a(b);
   out.write(reinterpret_cast<const char*>(&sum), sizeof(sum));
+  out.close();
   if (!out) throw InputError({path}, "writing bed file failed");
+  std::filesystem::rename(tmp, path);
 }
 
 State load_bed(const std::string& path) {

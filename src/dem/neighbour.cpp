@@ -373,13 +373,15 @@ void rebuild_neighbours(const Model& model, State& s) {
               for (std::uint32_t j = i + 1; j < cs[c + 1]; ++j) {
                 const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
                 const double cut = ri + pr[j];
-                if (dx * dx + dy * dy + dz * dz < cut * cut) out[cnt++] = j;
+                out[cnt] = j;  // branch-free: the slot counts only if within the cut-off
+                cnt += dx * dx + dy * dy + dz * dz < cut * cut ? 1u : 0u;
               }
               for (int f = 0; f < nc; ++f)
                 for (std::uint32_t j = cs[cj[f]]; j < cs[cj[f] + 1]; ++j) {
                   const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
                   const double cut = ri + pr[j];
-                  if (dx * dx + dy * dy + dz * dz < cut * cut) out[cnt++] = j;
+                  out[cnt] = j;  // branch-free: the slot counts only if within the cut-off
+                  cnt += dx * dx + dy * dy + dz * dz < cut * cut ? 1u : 0u;
                 }
             }
           }
@@ -387,8 +389,9 @@ void rebuild_neighbours(const Model& model, State& s) {
     }
     std::size_t total = 0;
     for (const auto& buf : part) total += buf.size();
-    // Grow by a quarter (not doubling): the list is most of the memory.
-    if (nl.nbr.size() < total) nl.nbr.resize(total + total / 8);
+    // Grow by an eighth (reserve: resize alone would double): the list is most of the memory.
+    if (nl.nbr.capacity() < total) nl.nbr.reserve(total + total / 8);
+    nl.nbr.resize(total);
     std::size_t off = 0;
     for (std::size_t t = 0; t < part.size(); ++t) {
       const std::size_t ix0 = gx * t / part.size(), ix1 = gx * (t + 1) / part.size();
@@ -398,6 +401,7 @@ void rebuild_neighbours(const Model& model, State& s) {
       off += part[t].size();
     }
     nl.pairs = total;
+    rs[n] = static_cast<std::uint32_t>(total);
   }
   nl.row_start[n] = static_cast<std::uint32_t>(nl.pairs);
   const std::size_t m = nl.pairs;

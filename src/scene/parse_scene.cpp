@@ -202,6 +202,10 @@ SceneSpec parse_scene(const Document& doc) {
   if (s.output.stats_from >= s.time.end)
     out.fail("stats_from", "must be before time.end, or the summary has no rows to average");
   if (auto frames = out.optional_map("frames")) s.output.frames = read_frames(*frames);
+  if (auto snaps = out.optional_map("snapshots")) {
+    s.output.snapshot_every = snaps->quantity("every", dim::kTime, Range::positive());
+    snaps->finish();
+  }
   out.finish();
   root.finish();
   if (s.machine && s.output.log_every < s.time.mbd_dt)
