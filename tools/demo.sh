@@ -7,4 +7,4 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DTILTH_BUILD_TESTS=OFF -DTILTH_B
 cmake --build build -j"$(nproc)" --target tilth
 scene=scenes/m1_unit_soil.yaml
 ./build/tilth run "$scene" --out out/demo
-echo "demo: outputs of $scene are in $(pwd)/out/demo/ (log.csv, summary.json)"
+echo "demo: outputs of $scene are in $(pwd)/out/demo/ (log.csv, summary.json, frames/*.png)"

@@ -101,16 +101,25 @@ void print_bed(const model::BedModel& b) {
     fmt::print("  material {:<10} density {:g} kg/m^3, G {:g} Pa, nu {:g}\n", mat.name, mat.density,
                mat.shear_modulus, mat.poisson);
   if (s.fill)
-    fmt::print("  fill    {} spheres of '{}', r = {:g} mm, lattice to {:g} m{}\n", b.fill_count,
-               s.fill->material, s.fill->radius * 1e3, s.fill->height,
+    fmt::print("  fill    {} spheres of '{}', r = {:g} mm, {}{}\n", b.fill_count, s.fill->material,
+               s.fill->radius * 1e3,
+               s.fill->region ? fmt::format("in [{:g} {:g} {:g}] .. [{:g} {:g} {:g}] m",
+                                            (*s.fill->region)[0].x(), (*s.fill->region)[0].y(),
+                                            (*s.fill->region)[0].z(), (*s.fill->region)[1].x(),
+                                            (*s.fill->region)[1].y(), (*s.fill->region)[1].z())
+                              : fmt::format("lattice to {:g} m", s.fill->height),
                s.fill->bulk_density
                    ? fmt::format(", bulk density {:g} kg/m^3", *s.fill->bulk_density)
                    : "");
   fmt::print("  file    {}\n", s.file.empty()
                                    ? "none (prepared every run)"
                                    : (fs::exists(s.file) ? s.file : s.file + " (not made yet)"));
-  fmt::print("  time step {:g} s{}; {}\n", b.dem->dt(), b.dt_auto ? " (auto)" : "",
-             b.step.describe());
+  if (b.kinds.empty())
+    fmt::print("  time step {:g} s, checked against the particles of the bed file when read\n",
+               b.dem->dt());
+  else
+    fmt::print("  time step {:g} s{}; {}\n", b.dem->dt(), b.dt_auto ? " (auto)" : "",
+               b.step.describe());
 }
 
 // Cost of the real run, measured on a short stretch of it (not guessed).
@@ -168,6 +177,8 @@ int check_command(const RunOptions& opt) {
       couple::BedReport report;
       bed = couple::obtain_bed(*m.bed, false, report);
       fmt::print("particles {} from the saved bed\n", bed->n);
+    } else if (!m.bed->spec.fill) {
+      couple::throw_no_bed_file(*m.bed);
     } else {
       bed = std::make_unique<dem::State>();
       dem::fill_lattice(*bed, model::lattice_fill(*m.bed));

@@ -32,7 +32,7 @@ Summary::Summary(const model::Model& m, std::string path) : path_(std::move(path
     json_["time"]["rayleigh_time_s"] = m.bed->step.rayleigh_time;
     json_["time"]["stable_dt_s"] = m.bed->step.stable_dt;
   }
-  json_["time"]["mbd_dt_s"] = m.scene.time.mbd_dt;
+  if (m.has_machine()) json_["time"]["mbd_dt_s"] = m.scene.time.mbd_dt;
   json_["time"]["end_s"] = m.scene.time.end;
 }
 
@@ -68,6 +68,7 @@ void Summary::set_bed(const couple::BedReport& r) {
   b["bulk_density_min_kg_m3"] = r.bulk_density_min;
   b["bulk_density_max_kg_m3"] = r.bulk_density_max;
   b["density_cubes"] = static_cast<long>(r.cubes);
+  b["removed_while_preparing"] = static_cast<long>(r.removed_while_preparing);
   b["memory_bytes"] = static_cast<long>(r.bytes);
   json_["bed"] = b;
 }

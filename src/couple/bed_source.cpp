@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "dem/bed.h"
+#include "dem/timestep.h"
 #include "post/json.h"
 
 namespace tilth::couple {
@@ -43,7 +44,10 @@ void measure(const model::BedModel& bed, const dem::State& s, BedReport& r) {
   r.bytes = s.bytes();
   const scene::BedSpec& b = bed.spec;
   double cube = b.fill ? b.fill->cube : 0.3;
-  dem::Box region{b.bin_lo, Vec3(b.bin_hi.x(), b.bin_hi.y(), r.surface)};
+  // The cubes tile the filled area (the fill region when there is one) up to the surface.
+  Vec3 lo = b.fill && b.fill->region ? (*b.fill->region)[0] : b.bin_lo;
+  Vec3 hi = b.fill && b.fill->region ? (*b.fill->region)[1] : b.bin_hi;
+  dem::Box region{Vec3(lo.x(), lo.y(), b.bin_lo.z()), Vec3(hi.x(), hi.y(), r.surface)};
   dem::DensityCubes d = dem::bulk_density_cubes(s, region, cube);
   r.cubes = d.values.size();
   r.bulk_density = d.mean;
@@ -95,6 +99,10 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
   // The run starts its clock at zero on the settled bed.
   state->time = 0.0;
   state->steps = 0;
+  // Particles lost while settling belong to the preparation, not to the run.
+  r.removed_while_preparing = state->removed;
+  state->removed = 0;
+  state->removed_mass = 0.0;
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return state;
 }
@@ -103,6 +111,24 @@ bool saved_bed_usable(const model::BedModel& bed) {
   const std::string& file = bed.spec.file;
   if (file.empty() || !std::filesystem::exists(file)) return false;
   return !bed.spec.fill || read_text(file + ".recipe") == bed.recipe;
+}
+
+void throw_no_bed_file(const model::BedModel& bed) {
+  throw InputError(bed.spec.file_where,
+                   fmt::format("bed file '{}' does not exist, and without a bed.fill there is "
+                               "no recipe to make it",
+                               bed.spec.file));
+}
+
+void check_loaded_time_step(const model::BedModel& bed, const dem::State& state) {
+  if (state.n == 0) return;
+  const dem::StepEstimate e = dem::estimate_time_step(*bed.dem, state);
+  const double dt = bed.dem->dt();
+  if (dt > bed.dem->spec().dt_safety * e.stable_dt)
+    throw InputError(bed.spec.dt ? bed.spec.dt_where : bed.spec.file_where,
+                     fmt::format("bed.dt = {:g} s is above the stable limit {:g} s of the "
+                                 "particles in '{}' ({})",
+                                 dt, e.stable_dt, bed.spec.file, e.describe()));
 }
 
 std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, BedReport& r,
@@ -114,6 +140,7 @@ std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, B
     if (saved_bed_usable(bed)) {
       auto t0 = std::chrono::steady_clock::now();
       auto state = std::make_unique<dem::State>(dem::load_bed(file));
+      check_loaded_time_step(bed, *state);
       r.reused = true;
       measure(bed, *state, r);
       r.settled = true;
@@ -123,10 +150,7 @@ std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, B
     }
     if (progress) progress(fmt::format("bed: {} was made by another recipe; preparing anew", file));
   }
-  if (!bed.spec.fill)
-    throw InputError(
-        bed.spec.where,
-        fmt::format("bed file '{}' does not exist and there is no fill: to make it", file));
+  if (!bed.spec.fill) throw_no_bed_file(bed);
   auto state = prepare_bed(bed, r, progress);
   if (!file.empty()) {
     std::filesystem::path dir = std::filesystem::path(file).parent_path();

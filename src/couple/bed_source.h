@@ -25,7 +25,8 @@ struct BedReport {
   double bulk_density = 0.0;      // kg/m^3, mean over the measuring cubes
   double bulk_density_min = 0.0, bulk_density_max = 0.0;
   std::size_t cubes = 0;
-  std::size_t bytes = 0;  // memory of the state
+  std::size_t bytes = 0;                      // memory of the state
+  std::uint64_t removed_while_preparing = 0;  // particles that left the domain while settling
 };
 
 // The bed's surface: the 99th percentile of the particle tops (z + r), so that a few
@@ -34,6 +35,13 @@ double surface_height(const dem::State& bed);
 
 // True when the bed file exists and was made by this recipe (or the bed has no fill).
 bool saved_bed_usable(const model::BedModel& bed);
+
+// The bed has no fill and its file does not exist: InputError at bed.file.
+[[noreturn]] void throw_no_bed_file(const model::BedModel& bed);
+
+// A bed read from a file brings its own particle sizes: refuse a bed.dt above their
+// stable limit (InputError at bed.dt, or at bed.file when dt is auto).
+void check_loaded_time_step(const model::BedModel& bed, const dem::State& state);
 
 // `force`: prepare even when a matching bed file exists. `progress` gets a line now and then.
 std::unique_ptr<dem::State> obtain_bed(

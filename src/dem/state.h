@@ -95,8 +95,8 @@ double State::remove_where(Pred drop) {
       continue;
     }
     if (w != i) {
-      for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass,
-                      &inertia})
+      for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
+                      &radius, &mass, &inertia})
         (*v)[w] = (*v)[i];
       material[w] = material[i];
       id[w] = id[i];
@@ -106,7 +106,8 @@ double State::remove_where(Pred drop) {
   if (w == n) return 0.0;
   n = w;
   nl.valid = false;
-  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius, &mass, &inertia})
+  for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
+                  &mass, &inertia})
     v->resize(w);
   material.resize(w);
   id.resize(w);

@@ -58,7 +58,12 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
     ms.pairs.push_back({a, c, {p.restitution, p.friction, p.rolling_friction}});
   }
   std::vector<bool> in_particles(static_cast<std::size_t>(nm), false);
-  if (bm.fill_material >= 0) in_particles[static_cast<std::size_t>(bm.fill_material)] = true;
+  if (bm.fill_material >= 0) {
+    in_particles[static_cast<std::size_t>(bm.fill_material)] = true;
+  } else {
+    // A bed from a file may hold any material but the walls': every such pair is needed.
+    for (int a = 0; a < nm; ++a) in_particles[static_cast<std::size_t>(a)] = a != wall;
+  }
   for (int a = 0; a < nm; ++a)
     for (int c = a; c < nm; ++c) {
       if (table[static_cast<std::size_t>(a * nm + c)]) continue;

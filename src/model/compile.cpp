@@ -98,23 +98,25 @@ void check_passive_stability(const Model& m, const PassiveJoint& p, const scene:
   for (const scene::JointSpec& js : s.machine->joints)
     if (js.joint == j.name) where = js.where;
   const double dt = s.time.mbd_dt;
+  // With a bed the Bullet step is time.coupling x bed.dt; that is what the user changes.
+  const char* step_name = m.bed ? "the Bullet step (time.coupling x bed.dt)" : "time.mbd_dt";
   const double inertia = subtree_inertia(m.machine, p.joint);
   const double omega_dt = std::sqrt(p.stiffness / inertia) * dt;
   if (omega_dt > 1.0)
     throw InputError(
         where,
         fmt::format("joint '{}': stiffness {:g} on an inertia of {:g} has a natural period of "
-                    "{:.3g} s; time.mbd_dt = {:g} s is too long for it (omega dt = {:.2f}, "
-                    "stable below 1): use mbd_dt <= {:.3g} s or a softer spring",
-                    j.name, p.stiffness, inertia, 2 * std::numbers::pi * dt / omega_dt, dt,
-                    omega_dt, dt / omega_dt * 0.2));
+                    "{:.3g} s; {} = {:g} s is too long for it (omega dt = {:.2f}, "
+                    "stable below 1): make it <= {:.3g} s (omega dt = 0.5) or use a softer spring",
+                    j.name, p.stiffness, inertia, 2 * std::numbers::pi * dt / omega_dt, step_name,
+                    dt, omega_dt, dt / omega_dt * 0.5));
   const double damping_dt = p.damping * dt / inertia;
   if (damping_dt > 1.0)
     throw InputError(
-        where, fmt::format(
-                   "joint '{}': damping {:g} on an inertia of {:g} decays in {:.3g} s, "
-                   "shorter than time.mbd_dt = {:g} s: use mbd_dt <= {:.3g} s or less damping",
-                   j.name, p.damping, inertia, inertia / p.damping, dt, 0.2 * inertia / p.damping));
+        where, fmt::format("joint '{}': damping {:g} on an inertia of {:g} decays in {:.3g} s, "
+                           "shorter than {} = {:g} s: make it <= {:.3g} s or use less damping",
+                           j.name, p.damping, inertia, inertia / p.damping, step_name, dt,
+                           0.5 * inertia / p.damping));
 }
 
 // The machine half of the Model: URDF, drives, passive joints, loops, start state.
@@ -210,8 +212,23 @@ void compile_machine(Model& m, const scene::SceneSpec& s) {
 Model compile(const scene::SceneSpec& s) {
   Model m;
   m.scene = s;
-  if (s.machine) compile_machine(m, s);
-  if (s.bed) m.bed = compile_bed(*s.bed, s.gravity);
+  if (s.bed) {
+    m.bed = compile_bed(*s.bed, s.gravity);
+    // With a bed, Bullet steps every `coupling` DEM steps; the machine is checked at that step.
+    if (s.machine) m.scene.time.mbd_dt = s.time.coupling * m.bed->dem->dt();
+    const double dt = m.bed->dem->dt();
+    if (s.time.end / dt > 1e11)
+      throw InputError(s.bed->dt_where,
+                       fmt::format("{:g} s at bed.dt {:g} s is {:.3g} steps, more than any run "
+                                   "can take",
+                                   s.time.end, dt, s.time.end / dt));
+    if (s.output.log_every < dt)
+      throw InputError(
+          s.output.log_every_where,
+          fmt::format("output.log_every ({:g} s) is shorter than the bed's dt ({:g} s)",
+                      s.output.log_every, dt));
+  }
+  if (s.machine) compile_machine(m, m.scene);
   if (s.output.frames) {
     // Model only what a scene needs: a colouring by state the scene does not carry is an
     // error, not a silent fallback.
@@ -239,8 +256,6 @@ Model compile(const scene::SceneSpec& s) {
     m.roller_links.push_back(l);
   }
   if (m.bed && m.has_machine()) {
-    // Bullet steps every `coupling` DEM steps.
-    m.scene.time.mbd_dt = s.time.coupling * m.bed->dem->dt();
     for (const scene::ContactSpec& c : s.machine->contacts) {
       CoupledLink cl;
       cl.link = link_or_fail(m.machine, c.link, c.where);

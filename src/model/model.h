@@ -49,9 +49,9 @@ struct Model {
   std::vector<double> qdot0;           // joint velocities at t = 0, loop-consistent
   std::vector<double> loop_gap0;       // m, each loop's gap at t = 0
 
-  std::optional<BedModel> bed;
+  std::optional<BedModel> bed;  // the granular bed, when the scene has one
   std::vector<CoupledLink> coupled;
-  std::vector<int> roller_links;  // URDF link of each scene output.rollers entry  // the granular bed, when the scene has one
+  std::vector<int> roller_links;  // URDF link of each scene output.rollers entry
 
   bool has_machine() const { return scene.machine.has_value(); }
   long mbd_steps() const;

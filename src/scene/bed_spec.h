@@ -62,6 +62,7 @@ struct BedSpec {
   SourceLocation wall_where;
   std::optional<FillSpec> fill;
   std::string file;  // where the settled bed is kept ("" = nowhere)
+  SourceLocation file_where;
   // Overlap (of the radii sum) beyond which a run stops as blown up. Why 0.5: soft soils hit
   // at tool speeds overlap physically by 0.2 (Hertz, M1 soil at 5 m/s); a blow-up goes far
   // past 0.5 within steps.

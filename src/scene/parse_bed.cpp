@@ -111,6 +111,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   b.max_overlap =
       r.quantity_or("max_overlap", dim::kNone, b.max_overlap, Range::between(0.01, 1.0));
   if (r.has("file")) {
+    b.file_where = r.where("file");
     std::filesystem::path p(r.string("file"));
     if (p.is_relative()) p = std::filesystem::path(scene_folder) / p;
     b.file = p.lexically_normal().string();

@@ -21,9 +21,9 @@ TimeSpec read_time(Reader r) {
   t.solver_iterations = r.integer_or("solver_iterations", t.solver_iterations, 1, 10000);
   t.loop_erp = r.quantity_or("loop_erp", dim::kNone, t.loop_erp, Range::between(0.0, 1.0));
   r.finish();
-  if (t.mbd_dt > t.end) r.fail("mbd_dt", "is longer than the simulated time end");
+  if (t.mbd_dt_given && t.mbd_dt > t.end) r.fail("mbd_dt", "is longer than the simulated time end");
   // Why a cap: beyond it a run would take years; it also keeps step counts in range.
-  if (t.end / t.mbd_dt > 1e11)
+  if (t.mbd_dt_given && t.end / t.mbd_dt > 1e11)
     r.fail("end", fmt::format("{:g} s at mbd_dt {:g} s is {:.3g} steps, more than any run can take",
                               t.end, t.mbd_dt, t.end / t.mbd_dt));
   return t;
@@ -191,6 +191,7 @@ SceneSpec parse_scene(const Document& doc) {
                      "machine.contacts needs a bed: section");
   if (auto g = root.optional_map("ground")) s.ground = read_ground(*g);
   Reader out = root.map("output", false);
+  s.output.log_every_where = out.where("log_every");
   s.output.log_every =
       out.quantity_or("log_every", dim::kTime, s.output.log_every, Range::positive());
   for (auto& [name, rr] : out.named_maps("rollers")) {
@@ -208,7 +209,7 @@ SceneSpec parse_scene(const Document& doc) {
   }
   out.finish();
   root.finish();
-  if (s.machine && s.output.log_every < s.time.mbd_dt)
+  if (s.machine && !s.bed && s.output.log_every < s.time.mbd_dt)
     throw InputError(out.where("log_every"),
                      fmt::format("output.log_every ({:g} s) is shorter than time.mbd_dt ({:g} s)",
                                  s.output.log_every, s.time.mbd_dt));

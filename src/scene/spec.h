@@ -124,7 +124,8 @@ struct OutputSpec {
   std::vector<RollerSpec> rollers;
   double snapshot_every = 0.0;  // s; > 0: DIR/snapshots/NNNNNN.tbed of the bed at this interval
   double log_every = 0.01;      // s
-  double stats_from = 0.0;      // s: summary statistics cover the logged rows from this time on
+  SourceLocation log_every_where;
+  double stats_from = 0.0;  // s: summary statistics cover the logged rows from this time on
   std::optional<FramesSpec> frames;
 };
 

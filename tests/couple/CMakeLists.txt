@@ -1,2 +1,4 @@
 tilth_add_test(couple_test coupling_test.cpp)
 target_link_libraries(couple_test PRIVATE tilth_couple tilth_test_support)
+tilth_add_test(bed_file_test bed_file_test.cpp)
+target_link_libraries(bed_file_test PRIVATE tilth_couple tilth_test_support)

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -99,6 +100,17 @@ int main(int argc, char** argv) {
       static_cast<double>(s.nl.pairs) / static_cast<double>(s.n),
       static_cast<double>(contacts) / static_cast<double>(s.n), zmax, s.kinetic_energy(),
       static_cast<unsigned long long>(s.removed));
+  // FNV-1a over the bytes of positions and velocities: equal when two builds give bitwise
+  // the same trajectory (checks that an optimisation kept the physics).
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const auto* v : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
+    for (double d : *v) {
+      unsigned char bytes[sizeof d];
+      std::memcpy(bytes, &d, sizeof d);
+      for (unsigned char c : bytes) hash = (hash ^ c) * 1099511628211ULL;
+    }
+  std::printf("bed top %.9f m, kinetic energy %.9g J, state hash %016llx\n", zmax,
+              s.kinetic_energy(), static_cast<unsigned long long>(hash));
   const double full = 613552.0 * 80000.0 / rate;
   std::printf("projected M1 bin (613,552 x 80,000 steps): %.0f s (%.2f h)\n", full, full / 3600);
   return 0;

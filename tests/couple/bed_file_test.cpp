@@ -1,0 +1,77 @@
+// Beds read from files: a bed without a fill takes its particles from the file, so what the
+// scene cannot know before reading it (the particle sizes) is checked when it is read.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "couple/bed_source.h"
+#include "support/scene_fixture.h"
+
+namespace tilth {
+namespace {
+
+using testing::TempDir;
+
+// A small steel bin of the M1 soil; `bed_extra` gives the fill and the file.
+std::string bed_scene(const std::string& dt, const std::string& bed_extra) {
+  return fmt::format(R"(tilth: 1
+time: {{end: 0.01 s}}
+bed:
+  dt: {dt}
+  materials:
+    soil: {{density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}}
+    steel: {{density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}}
+  pairs:
+    soil-soil: {{restitution: 0.37, friction: 0.44, rolling_friction: 0.12}}
+    soil-steel: {{restitution: 0.25, friction: 0.81, rolling_friction: 0.22}}
+  bin: {{size: [0.02 m, 0.02 m, 0.02 m], material: steel}}
+{extra}
+)",
+                     fmt::arg("dt", dt), fmt::arg("extra", bed_extra));
+}
+
+// 1 mm soil spheres have a Rayleigh time of 0.16 ms (SPEC M1 soil): 0.25 ms, fine for the
+// 10 mm spheres of M1, is unstable for them and must be refused when the file is read.
+TEST(BedFile, StepTooLongForTheFilesParticlesIsRefusedWhenRead) {
+  TempDir dir;
+  std::string maker = dir.write(
+      "maker.yaml", bed_scene("2e-5 s",
+                              "  fill: {material: soil, radius: 1 mm, height: 0.01 m, settle: "
+                              "{max_time: 0 s}}\n  file: small.tbed"));
+  model::Model made = testing::compile_scene(maker);
+  couple::BedReport report;
+  auto bed = couple::obtain_bed(*made.bed, false, report);
+  ASSERT_GT(bed->n, 100u);
+
+  std::string user = dir.write("user.yaml", bed_scene("2.5e-4 s", "  file: small.tbed"));
+  model::Model m = testing::compile_scene(user);
+  try {
+    couple::obtain_bed(*m.bed, false, report);
+    FAIL() << "a dt of 0.25 ms on 1 mm spheres must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("above the stable limit"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("small.tbed"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().line, 4);  // bed.dt
+  }
+  // The same file with a step inside the limit is read.
+  model::Model ok = testing::compile_scene(user, {{"bed.dt", "2e-5 s"}});
+  EXPECT_EQ(couple::obtain_bed(*ok.bed, false, report)->n, bed->n);
+}
+
+TEST(BedFile, MissingFileWithoutFillIsRefusedAtTheFileKey) {
+  TempDir dir;
+  std::string user = dir.write("user.yaml", bed_scene("2.5e-4 s", "  file: none.tbed"));
+  model::Model m = testing::compile_scene(user);
+  couple::BedReport report;
+  try {
+    couple::obtain_bed(*m.bed, false, report);
+    FAIL() << "a missing bed file without a fill must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.message().find("does not exist"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().line, 12);  // bed.file
+  }
+}
+
+}  // namespace
+}  // namespace tilth
