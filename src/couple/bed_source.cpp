@@ -65,7 +65,11 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
   auto t0 = std::chrono::steady_clock::now();
   const scene::BedSpec& b = bed.spec;
   const scene::FillSpec& f = *b.fill;
-  const dem::Model& model = *bed.dem;
+  // Settling moves no liquid (the run gives the solids their content): the dry model
+  // keeps the fused fast step.
+  dem::ModelSpec dry = bed.dem->spec();
+  dry.liquid.reset();
+  const dem::Model model(dry);
   auto state = std::make_unique<dem::State>();
   const dem::LatticeFill lf = model::lattice_fill(bed);
   dem::fill_lattice(*state, lf);

@@ -37,6 +37,14 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
       scalar_[i] = std::sqrt(bed.vx[i] * bed.vx[i] + bed.vy[i] * bed.vy[i] + bed.vz[i] * bed.vz[i]);
     s.map = render::ColourMap::viridis;
     s.label = "speed [m/s]";
+  } else if (color == "liquid") {
+    // Liquid content (mass fraction); droplets (all liquid) show at the top of the scale.
+    const bool wet = bed.liquid.size() == n;
+    for (std::size_t i = 0; i < n; ++i) scalar_[i] = wet ? bed.liquid[i] / bed.mass[i] : 0.0;
+    s.map = render::ColourMap::viridis;
+    s.scalar_min = 0.0;
+    s.scalar_max = 0.3;  // just above the SPEC M1 saturation (0.286)
+    s.label = "liquid content [-]";
   } else if (color == "layer") {
     // The layer each particle started in: heights remembered by id at the first frame.
     if (start_z_.empty() && n > 0) {

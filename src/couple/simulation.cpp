@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "couple/bed_source.h"
 #include "dem/bed.h"
+#include "dem/liquid.h"
 #include "dem/step.h"
 
 namespace tilth::couple {
@@ -53,6 +54,8 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
   }
   coupling_ = model.bed ? model.scene.time.coupling : 1;
   if (bed_) surface0_ = surface_height(*bed_);
+  // The solids get their starting liquid content now (a settled bed file holds none).
+  if (bed_ && model.bed->dem->spec().liquid) dem::init_liquid(*model.bed->dem, *bed_);
 
   columns_.push_back("t");
   if (mbd_) {
@@ -81,6 +84,10 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
   if (bed_)
     for (const char* c : {"bed.particles", "bed.removed", "bed.removed_mass", "bed.kinetic_energy",
                           "bed.max_overlap"})
+      columns_.emplace_back(c);
+  if (model.bed && model.bed->dem->spec().liquid)
+    for (const char* c : {"bed.liquid_in_flight", "bed.liquid_absorbed", "bed.liquid_in_solids",
+                          "bed.liquid_removed", "bed.droplets_spent"})
       columns_.emplace_back(c);
   if (!out_dir.empty()) log_ = std::make_unique<post::CsvLog>(out_dir + "/log.csv", columns_);
   stats_.resize(columns_.size());
@@ -149,6 +156,11 @@ std::vector<double> Simulation::sample() const {
     v.push_back(bed_->removed_mass);
     v.push_back(bed_->kinetic_energy());
     v.push_back(bed_->max_overlap_fraction);
+    if (model_.bed->dem->spec().liquid) {
+      const dem::LiquidTotals t = dem::liquid_totals(*model_.bed->dem, *bed_);
+      for (double x : {t.in_flight, t.absorbed, t.in_solids, t.removed}) v.push_back(x);
+      v.push_back(static_cast<double>(bed_->spent));
+    }
   }
   return v;
 }

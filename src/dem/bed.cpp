@@ -186,6 +186,14 @@ void save_bed(const State& s, const std::string& path) {
   for (const auto* v :
        {&s.radius, &s.mass, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
     put_array(b, *v, n);
+  // Version 2: the optional fields follow, flagged (bit 0: liquid and liquid_initial).
+  const bool wet = s.liquid.size() == n && n > 0;
+  put(b, static_cast<std::uint32_t>(wet ? 1 : 0));
+  if (wet) {
+    put_array(b, s.liquid, n);
+    put_array(b, s.liquid_initial, n);
+    put(b, s.removed_liquid);
+  }
   // Written under a temporary name and renamed: a killed save never leaves half a bed.
   const std::string tmp = path + ".tmp";
   std::ofstream out(tmp, std::ios::binary);
@@ -214,7 +222,7 @@ State load_bed(const std::string& path) {
   in.read(reinterpret_cast<char*>(&size), sizeof(size));
   if (!in || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0)
     throw InputError({path}, "not a tilth bed file (bad magic)");
-  if (version != kBedFormatVersion)
+  if (version != kBedFormatVersion && version != 1)
     throw InputError({path}, fmt::format("bed file format version {} is not supported "
                                          "(this build reads version {}); prepare the bed again",
                                          version, kBedFormatVersion));
@@ -234,6 +242,15 @@ State load_bed(const std::string& path) {
   r.get_array(s.material, n);
   for (auto* v : {&s.radius, &s.mass, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
     r.get_array(*v, n);
+  if (version >= 2) {
+    const auto flags = r.get<std::uint32_t>();
+    if (flags & ~1u) throw InputError({path}, "bed file holds fields this build does not know");
+    if (flags & 1u) {
+      r.get_array(s.liquid, n);
+      r.get_array(s.liquid_initial, n);
+      s.removed_liquid = r.get<double>();
+    }
+  }
   if (r.pos != b.size()) throw InputError({path}, "bed file has trailing data");
   s.n = n;
   s.inertia.resize(n);

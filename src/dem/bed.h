@@ -61,7 +61,8 @@ void set_particle_density(State& state, double density);
 // material, radius, mass, position, velocity, angular velocity), time, next id, and an
 // FNV-1a checksum. load_bed throws tilth::InputError on a wrong magic, version, size or
 // checksum; the contact history is not stored (a settled bed restarts with open springs).
-inline constexpr std::uint32_t kBedFormatVersion = 1;
+// Version 2 added the optional per-particle fields (liquid); version 1 files are still read.
+inline constexpr std::uint32_t kBedFormatVersion = 2;
 void save_bed(const State& state, const std::string& path);
 State load_bed(const std::string& path);
 

@@ -102,6 +102,16 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
   }
   if (!(spec_.max_overlap_fraction > 0.0)) bad("dem: max_overlap_fraction must be > 0");
   if (spec_.skin < 0.0) bad("dem: skin must be >= 0");
+  if (const auto& l = spec_.liquid) {
+    if (l->material < 0 || static_cast<std::size_t>(l->material) >= nm)
+      bad("dem: the liquid has no valid material");
+    if (!(l->absorption_time > 0.0) || !(l->conduction_time > 0.0))
+      bad("dem: liquid absorption and conduction times must be > 0");
+    if (!(l->min_gradient >= 0.0 && l->min_volume_fraction > 0.0 && l->min_volume_fraction < 1.0))
+      bad("dem: liquid min_gradient must be >= 0 and min_volume_fraction in (0, 1)");
+    if (!(l->initial_content >= 0.0 && l->initial_content <= l->saturation && l->saturation < 1.0))
+      bad("dem: liquid contents need 0 <= initial_content <= saturation < 1");
+  }
 }
 
 int Model::material_index(const std::string& name) const {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,18 @@ enum class RollingModel : std::uint8_t {
   kConstantTorque,  // EDEM type A / LIGGGHTS cdt: M_r = -mu_r R_i |F_n| w_rel/|w_rel|
 };
 
+// The liquid-transfer ("kneading") model of SPEC M1 (dem/liquid.h). Contents are mass
+// fractions of the particle's total mass.
+struct LiquidSpec {
+  int material = -1;                  // index of the liquid's material; the others are solids
+  double absorption_time = 1.0e-3;    // s, t_a
+  double conduction_time = 29.89;     // s, t_c
+  double min_gradient = 0.00666;      // -, no conduction below this content difference
+  double initial_content = 0.0863;    // -, content of solids when made
+  double min_volume_fraction = 0.05;  // -, a liquid particle below it is spent
+  double saturation = 0.2860;         // -, no solid above it
+};
+
 // Plain inputs of a Model (what a scene file or a test states).
 struct ModelSpec {
   std::vector<Material> materials;
@@ -83,7 +96,8 @@ struct ModelSpec {
   // Blow-up bounds (step.h): overlap / (R_i + R_j) and speed above which the run stops.
   double max_overlap_fraction = 0.25;  // -, of the sum of radii
   double max_speed = 0.0;              // m/s; 0 picks 10 sqrt(2 |g| H) + 10 m/s, H = domain height
-  double dt_safety = 1.0;  // -, dt above dt_safety * stable limit is refused (timestep.h)
+  double dt_safety = 1.0;            // -, dt above dt_safety * stable limit is refused (timestep.h)
+  std::optional<LiquidSpec> liquid;  // absent: no particle carries liquid
 };
 
 // Add the five walls of an open-topped bin (or six with a lid) as planes facing inward.

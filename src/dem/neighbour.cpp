@@ -1,6 +1,8 @@
 // Cell-grid neighbour lists with spatial sorting (see neighbour.h).
 #include "dem/neighbour.h"
 
+#include "dem/liquid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -155,27 +157,39 @@ void restore_history(State& s, const std::uint32_t* new_of_old) {
   }
 }
 
-// Drops particles outside the domain (counted as removed), keeping the order of the rest;
-// kept[i] gets the new index of particle i, or kNone.
+// Drops particles outside the domain (counted as removed) and spent liquid particles
+// (dem/liquid.h: counted as spent), keeping the order of the rest; kept[i] gets the new
+// index of particle i, or kNone.
 void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& kept) {
   const Box& d = model.domain();
   const std::size_t before = s.n;
+  const bool wet = !s.liquid.empty();
   kept.resize(before);
   std::uint32_t next = 0;
+  std::uint64_t spent = 0;
+  double mass_out = 0.0;
   // remove_where asks once per particle, in index order.
-  s.removed_mass += s.remove_where([&](std::size_t i) {
-    const bool out = !d.contains(s.x[i], s.y[i], s.z[i]);
-    kept[i] = out ? kNone : next++;
-    return out;
+  s.remove_where([&](std::size_t i) {
+    const bool is_spent = wet && liquid_spent(model, s, i);
+    const bool out = !is_spent && !d.contains(s.x[i], s.y[i], s.z[i]);
+    if (out) {
+      mass_out += s.mass[i];
+      if (wet) s.removed_liquid += s.liquid[i];
+      ++s.removed;
+    }
+    spent += is_spent ? 1 : 0;
+    kept[i] = out || is_spent ? kNone : next++;
+    return out || is_spent;
   });
-  s.removed += before - s.n;
+  s.removed_mass += mass_out;
+  s.spent += spent;
 }
 
 }  // namespace
 
 bool neighbours_stale(const State& s) {
   const NeighbourList& nl = s.nl;
-  if (!nl.valid) return true;
+  if (!nl.valid || nl.rebuild_requested) return true;
   double max2 = 0.0;
 #pragma omp parallel for reduction(max : max2) schedule(static) if (s.n >= 4096)
   for (std::size_t i = 0; i < s.n; ++i) {
@@ -287,6 +301,7 @@ void rebuild_neighbours(const Model& model, State& s) {
   for (auto* v :
        {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz, &s.radius, &s.mass, &s.inertia})
     permute(*v, nl.order, nl.scratch, n);
+  for (auto* v : s.optional_fields()) permute(*v, nl.order, nl.scratch, n);
   permute(s.id, nl.order, nl.cell_of, n);
   {
     for (std::size_t k = 0; k < n; ++k) nl.cell_of[k] = s.material[nl.order[k]];
@@ -492,6 +507,7 @@ void rebuild_neighbours(const Model& model, State& s) {
   }
   s.forces_valid = false;
   nl.valid = true;
+  nl.rebuild_requested = false;
   ++nl.builds;
 }
 

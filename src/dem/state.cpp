@@ -1,6 +1,7 @@
 // Particle insertion and whole-state measures of dem::State.
 #include "dem/state.h"
 
+#include <limits>
 #include <numbers>
 
 namespace tilth::dem {
@@ -28,6 +29,11 @@ std::uint32_t State::add_sphere(const Vec3& pos, double r, double density, int m
   inertia.push_back(0.4 * m * r * r);
   material.push_back(static_cast<std::uint16_t>(mat));
   id.push_back(next_id);
+  // The liquid module fills in a new particle's content (it knows the model).
+  for (auto* v : optional_fields()) {
+    v->push_back(std::numeric_limits<double>::quiet_NaN());
+    liquid_unset = true;
+  }
   ++n;
   nl.valid = false;
   forces_valid = false;
@@ -40,6 +46,25 @@ void State::reserve(std::size_t count) {
     v->reserve(count);
   material.reserve(count);
   id.reserve(count);
+  for (auto* v : optional_fields()) v->reserve(count);
+}
+
+std::vector<std::vector<double>*> State::optional_fields() {
+  std::vector<std::vector<double>*> f;
+  if (!liquid.empty() || !liquid_initial.empty()) {
+    f.push_back(&liquid);
+    f.push_back(&liquid_initial);
+  }
+  return f;
+}
+
+std::vector<const std::vector<double>*> State::optional_fields() const {
+  std::vector<const std::vector<double>*> f;
+  if (!liquid.empty() || !liquid_initial.empty()) {
+    f.push_back(&liquid);
+    f.push_back(&liquid_initial);
+  }
+  return f;
 }
 
 namespace {
@@ -61,6 +86,7 @@ std::size_t State::bytes() const {
                         &nl.cell_start, &nl.order, &nl.index_of_id, &nl.saved_a, &nl.saved_b})
     b += cap(*v);
   b += cap(nl.x0) + cap(nl.y0) + cap(nl.z0) + cap(nl.saved_s);
+  for (const auto* v : optional_fields()) b += cap(*v);
   return b;
 }
 

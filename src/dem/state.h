@@ -41,7 +41,8 @@ struct NeighbourList {
   // rounding the spring to 7 digits once per rebuild changes F_t by ~1e-7 of itself.
   std::vector<float> saved_s;
   bool valid = false;
-  std::uint64_t builds = 0;  // how many rebuilds so far
+  bool rebuild_requested = false;  // rebuild at the next step even if nothing moved far
+  std::uint64_t builds = 0;        // how many rebuilds so far
 };
 
 struct State {
@@ -56,12 +57,19 @@ struct State {
   std::vector<double> inertia;          // kg m^2, 2/5 m r^2 for a solid sphere (n)
   std::vector<std::uint16_t> material;  // index into Model::materials (n)
   std::vector<std::uint32_t> id;        // stable particle id, never reused (n)
+  // Liquid (dem/liquid.h), allocated only when the model has a liquid: liquid mass each
+  // particle holds, and what it held when made (kg, n). NaN: not yet set (a particle added
+  // since the last exchange; dem/liquid.cpp gives it the model's initial content).
+  std::vector<double> liquid, liquid_initial;
+  bool liquid_unset = false;  // a particle was added since the liquid was last given out
 
   double time = 0.0;                  // s
   std::uint64_t steps = 0;            // steps taken
   std::uint32_t next_id = 0;          // id the next added particle gets
   std::uint64_t removed = 0;          // particles that left the domain
   double removed_mass = 0.0;          // kg, their mass
+  double removed_liquid = 0.0;        // kg, liquid they held
+  std::uint64_t spent = 0;            // liquid particles absorbed to the end and removed
   bool forces_valid = false;          // f, t hold the forces of the current positions
   double max_overlap_fraction = 0.0;  // -, max d/(R_i+R_j) of the last step
 
@@ -77,6 +85,10 @@ struct State {
   // struck off a bed); the neighbour list is rebuilt at the next step.
   template <class Pred>
   double remove_where(Pred drop);
+  // The optional per-particle fields in use (liquid ...): moved, permuted and saved with
+  // the particles.
+  std::vector<std::vector<double>*> optional_fields();
+  std::vector<const std::vector<double>*> optional_fields() const;
   // Bytes held by every array of the state (capacity), for the memory figure.
   std::size_t bytes() const;
   double kinetic_energy() const;  // J, translational + rotational
@@ -89,6 +101,7 @@ template <class Pred>
 double State::remove_where(Pred drop) {
   std::size_t w = 0;
   double mass_dropped = 0.0;
+  const std::vector<std::vector<double>*> extra = optional_fields();
   for (std::size_t i = 0; i < n; ++i) {
     if (drop(i)) {
       mass_dropped += mass[i];
@@ -98,6 +111,7 @@ double State::remove_where(Pred drop) {
       for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
                       &radius, &mass, &inertia})
         (*v)[w] = (*v)[i];
+      for (auto* v : extra) (*v)[w] = (*v)[i];
       material[w] = material[i];
       id[w] = id[i];
     }
@@ -109,6 +123,7 @@ double State::remove_where(Pred drop) {
   for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
                   &mass, &inertia})
     v->resize(w);
+  for (auto* v : extra) v->resize(w);
   material.resize(w);
   id.resize(w);
   return mass_dropped;

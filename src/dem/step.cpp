@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "dem/contact_kernel.h"
+#include "dem/liquid.h"
 #include "dem/mesh_walls.h"
 #include "dem/neighbour.h"
 #include "dem/timestep.h"
@@ -614,7 +615,8 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
   if (!s.forces_valid) forces(model, s, meshes, false, -1);
   const double dt = model.dt();
   const double h = 0.5 * dt;
-  const bool fuse = meshes == nullptr && !hooks.after_forces;
+  const bool liquid = model.spec().liquid.has_value();
+  const bool fuse = meshes == nullptr && !hooks.after_forces && !liquid;
   int bad = 0;
   double disp2 = kick_drift(model, s, h, dt, true, bad);
   for (std::uint64_t k = 0; k < steps; ++k) {
@@ -623,7 +625,7 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
     ++s.steps;
     s.forces_valid = false;
     if (hooks.before_forces) hooks.before_forces(k);
-    const int stale = displacement_exceeds_skin(s.nl, disp2) ? 1 : 0;
+    const int stale = displacement_exceeds_skin(s.nl, disp2) || s.nl.rebuild_requested ? 1 : 0;
     const bool last = k + 1 == steps;
     if (fuse) {
       // The kick needs the reference positions of the list this pass uses: made after a
@@ -637,6 +639,8 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
     } else {
       forces(model, s, meshes, true, stale);
       if (hooks.after_forces) hooks.after_forces(k);
+      // Liquid moves between the particles that touch at the new positions.
+      if (liquid) exchange_liquid(model, s);
       if (!last) {
         disp2 = kick_drift(model, s, dt, dt, true, bad);
       } else {

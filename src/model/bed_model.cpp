@@ -64,6 +64,23 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
     // A bed from a file may hold any material but the walls': every such pair is needed.
     for (int a = 0; a < nm; ++a) in_particles[static_cast<std::size_t>(a)] = a != wall;
   }
+  if (const auto& l = b.liquid) {
+    const int lm = material_or_fail(b, l->material, l->material_where);
+    if (lm == wall || lm == bm.fill_material)
+      throw InputError(l->material_where,
+                       fmt::format("the liquid '{}' must be a material of its own, not the {}",
+                                   l->material, lm == wall ? "bin's" : "fill's"));
+    in_particles[static_cast<std::size_t>(lm)] = true;
+    dem::LiquidSpec ls;
+    ls.material = lm;
+    ls.absorption_time = l->absorption_time;
+    ls.conduction_time = l->conduction_time;
+    ls.min_gradient = l->min_gradient;
+    ls.initial_content = l->initial_content;
+    ls.min_volume_fraction = l->min_volume_fraction;
+    ls.saturation = l->saturation;
+    ms.liquid = ls;
+  }
   for (int a = 0; a < nm; ++a)
     for (int c = a; c < nm; ++c) {
       if (table[static_cast<std::size_t>(a * nm + c)]) continue;

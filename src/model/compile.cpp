@@ -233,11 +233,12 @@ Model compile(const scene::SceneSpec& s) {
     // Model only what a scene needs: a colouring by state the scene does not carry is an
     // error, not a silent fallback.
     const scene::FramesSpec& f = *s.output.frames;
-    if (f.color == "liquid" || f.color == "bond")
+    const bool has_liquid = s.bed && s.bed->liquid;
+    if ((f.color == "liquid" && !has_liquid) || f.color == "bond")
       throw InputError(f.color_where,
                        fmt::format("output.frames.color: '{}' needs a bed with {}, which this "
                                    "scene does not have",
-                                   f.color, f.color == "liquid" ? "liquid" : "bonds"));
+                                   f.color, f.color == "liquid" ? "bed.liquid" : "bonds"));
     if (f.color != "material" && !s.bed)
       throw InputError(f.color_where,
                        "output.frames.color colours particles: this scene has no bed");

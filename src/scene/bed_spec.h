@@ -49,6 +49,18 @@ struct FillSpec {
   std::uint64_t seed = 1;
 };
 
+// The liquid-transfer model of SPEC M1 (dem/liquid.h); defaults are the SPEC's values.
+struct LiquidModelSpec {
+  std::string material;  // the liquid's material; every other particle material is a solid
+  SourceLocation where, material_where;
+  double absorption_time = 1.0e-3;    // s
+  double conduction_time = 29.89;     // s
+  double min_gradient = 0.00666;      // 1, content difference below which nothing flows
+  double initial_content = 0.0863;    // 1, liquid content of solids when the run starts
+  double min_volume_fraction = 0.05;  // 1, droplet volume at which it is spent
+  double saturation = 0.2860;         // 1
+};
+
 struct BedSpec {
   SourceLocation where;
   std::vector<MaterialSpec> materials;
@@ -61,6 +73,7 @@ struct BedSpec {
   std::string wall_material;
   SourceLocation wall_where;
   std::optional<FillSpec> fill;
+  std::optional<LiquidModelSpec> liquid;
   std::string file;  // where the settled bed is kept ("" = nowhere)
   SourceLocation file_where;
   // Overlap (of the radii sum) beyond which a run stops as blown up. Why 0.5: soft soils hit

@@ -78,6 +78,26 @@ FillSpec read_fill(Reader r, double bin_height) {
   return f;
 }
 
+LiquidModelSpec read_liquid(Reader r) {
+  LiquidModelSpec l;
+  l.where = r.where();
+  l.material = r.string("material");
+  l.material_where = r.where("material");
+  l.absorption_time =
+      r.quantity_or("absorption_time", dim::kTime, l.absorption_time, Range::positive());
+  l.conduction_time =
+      r.quantity_or("conduction_time", dim::kTime, l.conduction_time, Range::positive());
+  l.min_gradient =
+      r.quantity_or("min_gradient", dim::kNone, l.min_gradient, Range::between(0.0, 1.0));
+  l.saturation = r.quantity_or("saturation", dim::kNone, l.saturation, Range::between(0.0, 0.99));
+  l.initial_content = r.quantity_or("initial_content", dim::kNone, l.initial_content,
+                                    Range::between(0.0, l.saturation));
+  l.min_volume_fraction = r.quantity_or("min_volume_fraction", dim::kNone, l.min_volume_fraction,
+                                        Range::between(1e-6, 0.99));
+  r.finish();
+  return l;
+}
+
 }  // namespace
 
 BedSpec read_bed(Reader r, const std::string& scene_folder) {
@@ -108,6 +128,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
         fr->fail("region", "the fill region must lie inside the bin");
     }
   }
+  if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);
   b.max_overlap =
       r.quantity_or("max_overlap", dim::kNone, b.max_overlap, Range::between(0.01, 1.0));
   if (r.has("file")) {
