@@ -10,23 +10,12 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "dem/random.h"
 #include "dem/step.h"
 
 namespace tilth::dem {
 
 namespace {
-
-// splitmix64 (Steele, Lea & Flood 2014): the same stream on every machine.
-struct SplitMix {
-  std::uint64_t s;
-  std::uint64_t next() {
-    std::uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
 
 constexpr char kMagic[8] = {'T', 'I', 'L', 'T', 'H', 'B', 'E', 'D'};
 

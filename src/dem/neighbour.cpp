@@ -39,24 +39,25 @@ void save_history(State& s) {
   nl.saved_s.clear();
   if (!nl.valid) return;
   auto open = [](double a, double b, double c) { return a != 0.0 || b != 0.0 || c != 0.0; };
-  const std::size_t n = s.n;
   const std::uint32_t* __restrict row = nl.row_start.data();
   const std::uint32_t* __restrict nbr = nl.nbr.data();
   const double* __restrict sx = nl.sx.data();
   const double* __restrict sy = nl.sy.data();
   const double* __restrict sz = nl.sz.data();
+  // The particles the list was built for (later ones were appended after it).
+  const std::size_t n_list = nl.row_start.size() - 1;
   std::size_t walls = 0;
   for (std::size_t k = 0; k < nl.wall_p.size(); ++k) walls += open(nl.wsx[k], nl.wsy[k], nl.wsz[k]);
   // Threads take contiguous row ranges: count, then write at the prefix offsets (same
   // buffer as a serial pass). Counting first sizes the buffers exactly (they are a large
   // part of the memory).
-  const int nt = n >= 4096 ? std::max(1, omp_get_max_threads()) : 1;
+  const int nt = n_list >= 4096 ? std::max(1, omp_get_max_threads()) : 1;
   std::vector<std::size_t> off(static_cast<std::size_t>(nt) + 1, 0);
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto nth = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t i0 = n * t / nth, i1 = n * (t + 1) / nth;
+    const std::size_t i0 = n_list * t / nth, i1 = n_list * (t + 1) / nth;
     std::size_t c = 0;
     for (std::size_t k = row[i0]; k < row[i1]; ++k) c += open(sx[k], sy[k], sz[k]);
     off[t + 1] = c;

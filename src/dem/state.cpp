@@ -35,7 +35,9 @@ std::uint32_t State::add_sphere(const Vec3& pos, double r, double density, int m
     liquid_unset = true;
   }
   ++n;
-  nl.valid = false;
+  // The list stays valid for the particles it holds (a new one only appends): the next
+  // step rebuilds it and keeps their contact history.
+  nl.rebuild_requested = true;
   forces_valid = false;
   return next_id++;
 }
