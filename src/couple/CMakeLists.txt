@@ -1,2 +1,2 @@
-add_library(tilth_couple simulation.cpp frame_probe.cpp link_walls.cpp bed_source.cpp)
+add_library(tilth_couple simulation.cpp frame_probe.cpp link_walls.cpp bed_source.cpp sources.cpp)
 target_link_libraries(tilth_couple PUBLIC tilth_mbd tilth_post tilth_render PRIVATE tilth_warnings)

@@ -89,6 +89,13 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
     for (const char* c : {"bed.liquid_in_flight", "bed.liquid_absorbed", "bed.liquid_in_solids",
                           "bed.liquid_removed", "bed.droplets_spent"})
       columns_.emplace_back(c);
+  if (model.bed) {
+    auto s = std::make_unique<Sources>(model);
+    if (!s->empty()) {
+      for (const std::string& c : s->columns()) columns_.push_back(c);
+      sources_ = std::move(s);
+    }
+  }
   if (!out_dir.empty()) log_ = std::make_unique<post::CsvLog>(out_dir + "/log.csv", columns_);
   stats_.resize(columns_.size());
   const double base = model.base_dt();
@@ -161,6 +168,7 @@ std::vector<double> Simulation::sample() const {
       for (double x : {t.in_flight, t.absorbed, t.in_solids, t.removed}) v.push_back(x);
       v.push_back(static_cast<double>(bed_->spent));
     }
+    if (sources_) sources_->sample(v);
   }
   return v;
 }
@@ -203,12 +211,14 @@ void Simulation::step() {
   if (!bed_) {
     mbd_->step();
   } else if (!mbd_) {
+    if (sources_) sources_->emit(*bed_, nullptr, model_.bed->dem->dt());
     dem::step(*model_.bed->dem, *bed_);
   } else {
     // Coupled: k DEM steps with the walls following the links, then one Bullet step
     // under the averaged wrench (LinkWalls).
     const long j = steps_ % coupling_;
     const double dt = model_.bed->dem->dt();
+    if (sources_) sources_->emit(*bed_, mbd_.get(), dt);
     if (walls_) {
       if (j == 0) walls_->begin_interval(*mbd_);
       // dem::step computes forces at the end of its step: walls go where they will be then.

@@ -10,6 +10,7 @@
 
 #include "couple/frame_probe.h"
 #include "couple/link_walls.h"
+#include "couple/sources.h"
 #include "dem/state.h"
 #include "mbd/multibody.h"
 #include "model/model.h"
@@ -68,8 +69,9 @@ class Simulation {
   std::unique_ptr<mbd::Multibody> mbd_;
   std::unique_ptr<dem::State> bed_;
   std::unique_ptr<LinkWalls> walls_;
-  int coupling_ = 1;       // DEM steps per Bullet step
-  double surface0_ = 0.0;  // m, the bed's surface at the start
+  std::unique_ptr<Sources> sources_;  // when the scene has streams or nozzles
+  int coupling_ = 1;                  // DEM steps per Bullet step
+  double surface0_ = 0.0;             // m, the bed's surface at the start
   long steps_ = 0;
   std::vector<std::string> columns_;
   std::unique_ptr<post::CsvLog> log_;

@@ -37,7 +37,8 @@ dem::LatticeFill lattice_fill(const BedModel& bm) {
   return lf;
 }
 
-BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
+BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
+                     std::span<const scene::NozzleSpec> nozzles) {
   BedModel bm;
   bm.spec = b;
   dem::ModelSpec ms;
@@ -81,6 +82,43 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
     ls.saturation = l->saturation;
     ms.liquid = ls;
   }
+  // Sources make particles of the bed: their materials need pairs, their sizes a stable
+  // step, their speeds room under the blow-up bound.
+  double fastest = 0.0;
+  std::vector<dem::ParticleKind> source_kinds;
+  auto source_material = [&](const std::string& name, const SourceLocation& where) {
+    const int mi = material_or_fail(b, name, where);
+    if (mi == wall)
+      throw InputError(where, fmt::format("'{}' is the bin's material: a source makes particles, "
+                                          "not walls",
+                                          name));
+    in_particles[static_cast<std::size_t>(mi)] = true;
+    return mi;
+  };
+  for (const scene::SourceSpec& src : b.sources) {
+    dem::StreamSpec st;
+    st.material = source_material(src.material, src.material_where);
+    st.size = {src.radius, src.radius_sd};
+    st.region = {src.region[0], src.region[1]};
+    st.rate = src.rate;
+    st.mass_rate = src.mass_rate;
+    st.start = src.start;
+    st.duration = src.duration;
+    st.velocity = src.velocity;
+    st.seed = src.seed;
+    bm.streams.push_back(st);
+    source_kinds.push_back({st.material, src.radius - 3.0 * src.radius_sd});
+    fastest = std::max(fastest, src.velocity.norm());
+  }
+  for (const scene::NozzleSpec& nz : nozzles) {
+    const int mi = source_material(nz.material, nz.material_where);
+    // A droplet of the liquid shrinks to min_volume_fraction of its volume before it is spent.
+    const double shrink = b.liquid && b.liquid->material == nz.material
+                              ? std::cbrt(b.liquid->min_volume_fraction)
+                              : 1.0;
+    source_kinds.push_back({mi, shrink * (nz.radius - 3.0 * nz.radius_sd)});
+    fastest = std::max(fastest, nz.speed);
+  }
   for (int a = 0; a < nm; ++a)
     for (int c = a; c < nm; ++c) {
       if (table[static_cast<std::size_t>(a * nm + c)]) continue;
@@ -111,6 +149,13 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity) {
   if (b.fill) {
     bm.kinds.push_back({bm.fill_material, b.fill->radius * (1.0 - b.fill->radius_spread)});
     bm.fill_count = dem::lattice_count(lattice_fill(bm));
+  }
+  bm.kinds.insert(bm.kinds.end(), source_kinds.begin(), source_kinds.end());
+  if (fastest > 0.0) {
+    // The blow-up bound (dem::Model: 10 sqrt(2 g H) + 10 m/s) must leave room for what the
+    // sources throw in: at least three times their fastest particle.
+    const double h = ms.domain.hi.z() - ms.domain.lo.z();
+    ms.max_speed = std::max(10.0 * std::sqrt(2.0 * gravity.norm() * h) + 10.0, 3.0 * fastest);
   }
   // dt: given, or a fraction of the Rayleigh time of the softest smallest particle.
   ms.dt = b.dt.value_or(1.0);

@@ -3,14 +3,17 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/vec.h"
 #include "dem/bed.h"
+#include "dem/factory.h"
 #include "dem/model.h"
 #include "dem/timestep.h"
 #include "scene/bed_spec.h"
+#include "scene/spec.h"
 
 namespace tilth::model {
 
@@ -20,8 +23,9 @@ struct BedModel {
   std::vector<dem::ParticleKind> kinds;   // what the fill makes (for the step estimate)
   dem::StepEstimate step;                 // Rayleigh and Hertz estimates, chosen dt
   bool dt_auto = false;
-  int fill_material = -1;      // index into dem->materials()
-  std::size_t fill_count = 0;  // spheres the lattice fill makes
+  int fill_material = -1;                // index into dem->materials()
+  std::size_t fill_count = 0;            // spheres the lattice fill makes
+  std::vector<dem::StreamSpec> streams;  // bed.sources, in scene order
   // Everything that decides the settled bed, as text: a saved bed is reused only when its
   // recipe is the same.
   std::string recipe;
@@ -32,6 +36,8 @@ dem::LatticeFill lattice_fill(const BedModel& bed);
 
 // Checks names against the material table and the time step against its stable limit;
 // throws InputError pointing into the scene.
-BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity);
+// `nozzles`: the machine's (their droplets are particles of the bed too).
+BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
+                     std::span<const scene::NozzleSpec> nozzles = {});
 
 }  // namespace tilth::model

@@ -213,7 +213,9 @@ Model compile(const scene::SceneSpec& s) {
   Model m;
   m.scene = s;
   if (s.bed) {
-    m.bed = compile_bed(*s.bed, s.gravity);
+    m.bed = compile_bed(*s.bed, s.gravity,
+                        s.machine ? std::span<const scene::NozzleSpec>(s.machine->nozzles)
+                                  : std::span<const scene::NozzleSpec>());
     // With a bed, Bullet steps every `coupling` DEM steps; the machine is checked at that step.
     if (s.machine) m.scene.time.mbd_dt = s.time.coupling * m.bed->dem->dt();
     const double dt = m.bed->dem->dt();
@@ -257,6 +259,33 @@ Model compile(const scene::SceneSpec& s) {
     m.roller_links.push_back(l);
   }
   if (m.bed && m.has_machine()) {
+    for (const scene::NozzleSpec& nz : s.machine->nozzles) {
+      NozzleModel nm;
+      nm.name = nz.name;
+      nm.link = link_or_fail(m.machine, nz.link, nz.link_where);
+      nm.position = nz.position;
+      nm.direction = nz.direction;
+      nm.fan_axis = nz.fan_axis;
+      if (!nz.window_joint.empty()) {
+        nm.window_joint = joint_or_fail(m.machine, nz.window_joint, nz.window_where);
+        if (!m.machine.joints[static_cast<std::size_t>(nm.window_joint)].is_angular())
+          throw InputError(nz.window_where,
+                           fmt::format("nozzle '{}': window joint '{}' must turn (the window "
+                                       "is an angle)",
+                                       nz.name, nz.window_joint));
+        nm.window_from = nz.window_from;
+        nm.window_to = nz.window_to;
+      }
+      nm.spray.material = m.bed->dem->material_index(nz.material);
+      nm.spray.size = {nz.radius, nz.radius_sd};
+      nm.spray.mass_rate = nz.mass_rate;
+      nm.spray.speed = nz.speed;
+      nm.spray.pattern =
+          nz.pattern == "cone" ? dem::SprayPattern::kCone : dem::SprayPattern::kFlatFan;
+      nm.spray.angle = nz.angle;
+      nm.spray.seed = nz.seed;
+      m.nozzles.push_back(nm);
+    }
     for (const scene::ContactSpec& c : s.machine->contacts) {
       CoupledLink cl;
       cl.link = link_or_fail(m.machine, c.link, c.where);

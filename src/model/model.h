@@ -38,6 +38,18 @@ struct CoupledLink {
   int material = -1;  // index into the bed's materials
 };
 
+// A nozzle on a link (scene machine.nozzles): where it sits, what it sprays, its valve.
+struct NozzleModel {
+  std::string name;
+  int link = -1;                              // index into Machine::links
+  Vec3 position = Vec3::Zero();               // m, link frame
+  Vec3 direction = -Vec3::UnitZ();            // link frame, unit
+  Vec3 fan_axis = Vec3::UnitY();              // link frame
+  int window_joint = -1;                      // -1: always open
+  double window_from = 0.0, window_to = 0.0;  // rad
+  dem::NozzleSpec spray;
+};
+
 struct Model {
   scene::SceneSpec scene;
   Machine machine;
@@ -51,6 +63,7 @@ struct Model {
 
   std::optional<BedModel> bed;  // the granular bed, when the scene has one
   std::vector<CoupledLink> coupled;
+  std::vector<NozzleModel> nozzles;
   std::vector<int> roller_links;  // URDF link of each scene output.rollers entry
 
   bool has_machine() const { return scene.machine.has_value(); }

@@ -61,6 +61,22 @@ struct LiquidModelSpec {
   double saturation = 0.2860;         // 1
 };
 
+// bed.sources.NAME: particles of a size distribution made in a box at a rate (a stream).
+struct SourceSpec {
+  std::string name;
+  SourceLocation where;
+  std::string material;
+  SourceLocation material_where;
+  double radius = 0.0, radius_sd = 0.0;  // m, normal distribution truncated at 3 sd
+  std::array<Vec3, 2> region{};          // m, lo and hi
+  double rate = 0.0;                     // 1/s (or mass_rate)
+  double mass_rate = 0.0;                // kg/s
+  double start = 0.0;                    // s
+  double duration = 1e300;               // s
+  Vec3 velocity = Vec3::Zero();          // m/s
+  std::uint64_t seed = 1;
+};
+
 struct BedSpec {
   SourceLocation where;
   std::vector<MaterialSpec> materials;
@@ -74,6 +90,7 @@ struct BedSpec {
   SourceLocation wall_where;
   std::optional<FillSpec> fill;
   std::optional<LiquidModelSpec> liquid;
+  std::vector<SourceSpec> sources;
   std::string file;  // where the settled bed is kept ("" = nowhere)
   SourceLocation file_where;
   // Overlap (of the radii sum) beyond which a run stops as blown up. Why 0.5: soft soils hit

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "scene/parse_bed.h"
+#include "scene/parse_sources.h"
 #include "scene/spec.h"
 
 namespace tilth::scene {
@@ -129,6 +130,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
     }
   }
   if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);
+  for (auto& [name, sr] : r.named_maps("sources")) b.sources.push_back(read_source(name, sr));
   b.max_overlap =
       r.quantity_or("max_overlap", dim::kNone, b.max_overlap, Range::between(0.01, 1.0));
   if (r.has("file")) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "scene/parse_bed.h"
+#include "scene/parse_sources.h"
 #include "scene/spec.h"
 
 namespace tilth::scene {
@@ -117,6 +118,7 @@ MachineSpec read_machine(Reader r) {
     cr.finish();
     m.contacts.push_back(c);
   }
+  for (auto& [name, nr] : r.named_maps("nozzles")) m.nozzles.push_back(read_nozzle(name, nr));
   m.hitch = read_hitch(r.map("hitch", false));
   r.finish();
   return m;
@@ -186,6 +188,9 @@ SceneSpec parse_scene(const Document& doc) {
     throw InputError(root.map("time").where("mbd_dt"),
                      "with a bed, Bullet steps every time.coupling DEM steps: give time.coupling, "
                      "not time.mbd_dt");
+  if (s.machine && !s.machine->nozzles.empty() && !s.bed)
+    throw InputError(root.map("machine").where("nozzles"),
+                     "machine.nozzles spray into a bed: the scene needs a bed: section");
   if (s.machine && !s.machine->contacts.empty() && !s.bed)
     throw InputError(root.map("machine").where("contacts"),
                      "machine.contacts needs a bed: section");

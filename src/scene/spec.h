@@ -78,6 +78,30 @@ struct ContactSpec {
   SourceLocation material_where;
 };
 
+// machine.nozzles.NAME: droplets from a point on a link into a cone or flat fan, while
+// open (always, or while a joint's angle is inside a window).
+struct NozzleSpec {
+  std::string name;
+  SourceLocation where;
+  std::string link;
+  SourceLocation link_where;
+  std::string material;  // a bed material (the liquid's, usually)
+  SourceLocation material_where;
+  Vec3 position = Vec3::Zero();      // m, in the link frame
+  Vec3 direction = -Vec3::UnitZ();   // spray axis, in the link frame
+  Vec3 fan_axis = Vec3::UnitY();     // flat fan: the spread direction, in the link frame
+  std::string pattern = "flat_fan";  // or "cone"
+  double angle = 1.134464;           // rad, full angle (65 deg, SPEC M1)
+  double mass_rate = 0.0;            // kg/s while open
+  double radius = 0.005;             // m, droplet radius (SPEC M1 liquid particle)
+  double radius_sd = 0.0;            // m
+  double speed = 0.0;                // m/s, exit speed relative to the nozzle
+  std::string window_joint;          // empty: always open
+  SourceLocation window_where;
+  double window_from = 0.0, window_to = 0.0;  // rad
+  std::uint64_t seed = 1;
+};
+
 struct MachineSpec {
   std::string urdf;  // resolved path
   SourceLocation urdf_where;
@@ -88,6 +112,7 @@ struct MachineSpec {
   std::vector<JointSpec> joints;
   std::vector<LoopSpec> loops;
   std::vector<ContactSpec> contacts;
+  std::vector<NozzleSpec> nozzles;
   HitchSpec hitch;
 };
 

@@ -1,0 +1,51 @@
+// Particle sources in a run (see sources.h).
+#include "couple/sources.h"
+
+namespace tilth::couple {
+
+Sources::Sources(const model::Model& model) : model_(model) {
+  if (!model.bed) return;
+  for (const dem::StreamSpec& s : model.bed->streams) streams_.emplace_back(*model.bed->dem, s);
+  for (const model::NozzleModel& n : model.nozzles) nozzles_.emplace_back(*model.bed->dem, n.spray);
+}
+
+void Sources::emit(dem::State& bed, const mbd::Multibody* machine, double dt) {
+  for (dem::Stream& s : streams_) s.emit(bed);
+  if (!machine) return;
+  for (std::size_t k = 0; k < nozzles_.size(); ++k) {
+    const model::NozzleModel& nm = model_.nozzles[k];
+    const mbd::LinkState ls = machine->link_state(nm.link);
+    dem::NozzlePose pose;
+    pose.position = ls.pose * nm.position;
+    pose.axis = (ls.pose.linear() * nm.direction).normalized();
+    pose.fan_axis = ls.pose.linear() * nm.fan_axis;
+    // The nozzle point moves with the link: v_com + w x (p - com).
+    pose.velocity = ls.v + ls.w.cross(pose.position - ls.com);
+    pose.open =
+        nm.window_joint < 0 || dem::angle_window_open(machine->joint_position(nm.window_joint),
+                                                      nm.window_from, nm.window_to);
+    nozzles_[k].emit(bed, pose, dt);
+  }
+}
+
+std::vector<std::string> Sources::columns() const {
+  std::vector<std::string> c;
+  auto add = [&](const std::string& name) {
+    c.push_back("source." + name + ".made");
+    c.push_back("source." + name + ".mass");
+  };
+  for (const scene::SourceSpec& s : model_.bed->spec.sources) add(s.name);
+  for (const model::NozzleModel& n : model_.nozzles) add(n.name);
+  return c;
+}
+
+void Sources::sample(std::vector<double>& row) const {
+  auto add = [&](const dem::SourceTally& t) {
+    row.push_back(static_cast<double>(t.made));
+    row.push_back(t.mass);
+  };
+  for (const dem::Stream& s : streams_) add(s.tally());
+  for (const dem::Nozzle& n : nozzles_) add(n.tally());
+}
+
+}  // namespace tilth::couple

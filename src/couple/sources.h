@@ -1,0 +1,32 @@
+// couple/sources: the scene's particle sources in a run. Streams (bed.sources) make their
+// particles on their own; nozzles (machine.nozzles) follow their link and open while their
+// window joint's angle is in the window. Called once per DEM step, before it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dem/factory.h"
+#include "dem/state.h"
+#include "mbd/multibody.h"
+#include "model/model.h"
+
+namespace tilth::couple {
+
+class Sources {
+ public:
+  explicit Sources(const model::Model& model);
+  bool empty() const { return streams_.empty() && nozzles_.empty(); }
+  // Makes what is owed before the next DEM step of dt; `machine` may be null (no nozzles).
+  void emit(dem::State& bed, const mbd::Multibody* machine, double dt);
+  // Log columns: SOURCE.made and SOURCE.mass per source, and their values now.
+  std::vector<std::string> columns() const;
+  void sample(std::vector<double>& row) const;
+
+ private:
+  const model::Model& model_;
+  std::vector<dem::Stream> streams_;
+  std::vector<dem::Nozzle> nozzles_;
+};
+
+}  // namespace tilth::couple

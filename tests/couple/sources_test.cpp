@@ -1,0 +1,148 @@
+// Particle sources in scenes: a stream of droplets raining on a soil bed (bed.sources with
+// bed.liquid) keeps the liquid account of the log exact, and a nozzle whose valve follows a
+// crank-angle window (machine.nozzles) sprays rate x open time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "couple/bed_source.h"
+#include "couple/simulation.h"
+#include "dem/factory.h"
+#include "support/scene_fixture.h"
+
+namespace tilth {
+namespace {
+
+using testing::TempDir;
+
+// SPEC M1 soil and liquid agent in a small steel bin.
+const char* kWetBed = R"(
+bed:
+  dt: 2.5e-4 s
+  max_overlap: 0.5
+  materials:
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    liquid: {density: 1000 kg/m^3, shear_modulus: 1.0e4 Pa, poisson: 0.5}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+    liquid-soil: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
+    liquid-liquid: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
+    liquid-steel: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
+  bin: {size: [0.3 m, 0.3 m, 0.3 m], material: steel}
+  fill: {material: soil, radius: 10 mm, height: 0.1 m, settle: {max_time: 0.3 s}}
+  liquid: {material: liquid}
+)";
+
+std::size_t column(const std::vector<std::string>& cols, const std::string& name) {
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    if (cols[i] == name) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+TEST(Sources, RainFromAStreamSoaksInAndTheLiquidAccountBalances) {
+  TempDir dir;
+  std::string path =
+      dir.write("rain.yaml", std::string("tilth: 1\ntime: {end: 0.6 s}\n") + kWetBed + R"(  sources:
+    rain:
+      material: liquid
+      radius: 5 mm
+      region: {lo: [0.02 m, 0.02 m, 0.2 m], hi: [0.28 m, 0.28 m, 0.26 m]}
+      rate: 400 Hz
+      duration: 0.2 s
+      velocity: [0, 0, -1 m/s]
+output: {log_every: 10 ms}
+)");
+  model::Model m = testing::compile_scene(path);
+  couple::BedReport report;
+  couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+  std::vector<double> last;
+  double absorbed_before = -1.0;
+  sim.on_row = [&](const std::vector<double>& row) {
+    last = row;
+    if (absorbed_before < 0.0) absorbed_before = row[column(sim.columns(), "bed.liquid_absorbed")];
+  };
+  sim.advance(0.6);
+  const auto& c = sim.columns();
+  const double made = last[column(c, "source.rain.made")];
+  const double mass = last[column(c, "source.rain.mass")];
+  const double in_flight = last[column(c, "bed.liquid_in_flight")];
+  const double absorbed = last[column(c, "bed.liquid_absorbed")];
+  const double removed = last[column(c, "bed.liquid_removed")];
+  const double spent = last[column(c, "bed.droplets_spent")];
+  fmt::print(
+      "rain: {} droplets ({:.6g} kg), {} spent; in flight {:.6g} kg, absorbed {:.6g} kg, "
+      "removed {:.3g} kg\n",
+      made, mass, spent, in_flight, absorbed, removed);
+  EXPECT_EQ(made, 80.0);  // 400 Hz x 0.2 s
+  EXPECT_EQ(absorbed_before, 0.0);
+  EXPECT_GT(spent, 40.0);  // most of the rain soaked in within 0.4 s
+  EXPECT_NEAR(in_flight + absorbed + removed, mass, 1e-12 * mass);
+}
+
+// The valve is open while the driven wheel's angle is in [0, 120) deg of each turn; the
+// nozzle sprays 0.03 kg/s then (SPEC M1). Logged every DEM step, the window seen in the log gives
+// the mass owed; what was sprayed must match it within one droplet.
+TEST(Sources, NozzleSpraysRateTimesTheTimeItsCrankWindowIsOpen) {
+  TempDir dir;
+  std::string path =
+      dir.write("spray.yaml",
+                fmt::format(R"(tilth: 1
+time: {{end: 0.5 s}}
+{bed}
+machine:
+  urdf: {urdf}
+  position: [0.15 m, 0.15 m, 0.6 m]
+  hitch: {{speed: 0 m/s, vertical: held}}
+  drives: {{wheel: {{joint: wheel, speed: 180 rpm}}}}
+  nozzles:
+    spray:
+      link: axle
+      material: liquid
+      position: [0, 0, -0.25 m]
+      direction: [0, 0, -1]
+      pattern: cone
+      angle: 30 deg
+      mass_rate: 0.03 kg/s
+      radius: 5 mm
+      speed: 3 m/s
+      window: {{joint: wheel, from: 0 deg, to: 120 deg}}
+output: {{log_every: 2.5e-4 s}}
+)",
+                            fmt::arg("bed", kWetBed),
+                            fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf")));
+  model::Model m = testing::compile_scene(path, {{"bed.fill.settle.max_time", "0.05 s"}});
+  couple::BedReport report;
+  couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+  const auto& c = sim.columns();
+  double owed = 0.0, prev_t = -1.0, prev_angle = 0.0;
+  std::vector<double> last;
+  sim.on_row = [&](const std::vector<double>& row) {
+    // The valve state of a step is the one at its start (the previous row's angle).
+    if (prev_t >= 0.0 && dem::angle_window_open(prev_angle, 0.0, 120.0 * std::numbers::pi / 180))
+      owed += 0.03 * (row[0] - prev_t);
+    prev_t = row[0];
+    prev_angle = row[column(c, "wheel.angle")];
+    last = row;
+  };
+  sim.advance(0.5);
+  const double mass = last[column(c, "source.spray.mass")];
+  const double drop = 1000.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(0.005, 3);
+  fmt::print(
+      "spray: {} droplets, {:.6g} kg sprayed, {:.6g} kg owed by the window (one droplet "
+      "{:.3g} kg); wheel at {:.1f} deg\n",
+      last[column(c, "source.spray.made")], mass, owed, drop,
+      last[column(c, "wheel.angle")] * 180 / std::numbers::pi);
+  EXPECT_GT(owed, 0.03 * 0.15);  // about a third of 0.5 s open
+  EXPECT_LT(owed, 0.03 * 0.30);
+  EXPECT_LE(mass, owed + 1e-12);
+  EXPECT_GT(mass, owed - drop);
+}
+
+}  // namespace
+}  // namespace tilth
