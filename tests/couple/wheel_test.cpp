@@ -56,9 +56,15 @@ Moduli effective(double g1, double nu1, double g2, double nu2) {
           1.0 / (2.0 * (2.0 - nu1) * (1.0 + nu1) / e1 + 2.0 * (2.0 - nu2) * (1.0 + nu2) / e2)};
 }
 
-// DISABLED: fails with this engine (measured omega R / v = 0.931, slip +6.9 %, against a
-// bound of 0.45 %); the grains under the wheel turn and creep forward (mean 0.9 mm, up to
-// 3.3 mm), see the report of issue 4. Kept so that the derivation is in one place.
+// DISABLED: the bound assumes the ground under the wheel is fixed, and loose grains are not:
+// measured omega R / v = 0.931 (slip +6.9 %) against a bound of 0.45 %. The grains under
+// the wheel creep forward (mean 0.9 mm, up to 3.3 mm, over the ~0.19 s a grain spends under
+// the 38 mm contact patch: u ~ 5 mm/s) and turn at 0.5-1.5 rad/s (r w ~ 10 mm/s), so their
+// tops, which the rim rolls on, move forward at ~15 mm/s = 7 % of v: the wheel rolls on
+// ball bearings, and the 6.9 % is the bed's motion, not slip at the contacts. Carrying
+// the tangential springs across the rim's facets (tried, 2026-12-16) changed it to 6.8 %.
+// A valid version measures the rim's velocity against the grain tops it touches (or uses
+// a bed that cannot roll); kept disabled until then, with the derivation in one place.
 TEST(Wheel, DISABLED_TowedWheelOnAGrainLayerRollsWithinTheSlipTheSinkageAndContactLawAllow) {
   TempDir dir;
   std::string path = dir.write("s.yaml", wheel_scene());
