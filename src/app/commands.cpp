@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -83,6 +84,18 @@ void print_machine(const model::Model& m) {
   for (const model::CoupledLink& c : m.coupled)
     fmt::print("  contact {:<16} meshes touch the bed as '{}'\n", mc.links[c.link].name,
                m.bed->dem->materials()[static_cast<std::size_t>(c.material)].name);
+  for (const model::NozzleModel& n : m.nozzles)
+    fmt::print("  nozzle  {:<16} on '{}': {:g} kg/s of '{}' at {:g} m/s, {} {:g} deg, {}\n", n.name,
+               mc.links[static_cast<std::size_t>(n.link)].name, n.spray.mass_rate,
+               m.bed->dem->materials()[static_cast<std::size_t>(n.spray.material)].name,
+               n.spray.speed, n.spray.pattern == dem::SprayPattern::kCone ? "cone" : "flat fan",
+               n.spray.angle * 180.0 / std::numbers::pi,
+               n.window_joint < 0
+                   ? std::string("always open")
+                   : fmt::format("open while '{}' is in [{:g}, {:g}) deg",
+                                 mc.joints[static_cast<std::size_t>(n.window_joint)].name,
+                                 n.window_from * 180.0 / std::numbers::pi,
+                                 n.window_to * 180.0 / std::numbers::pi));
   const scene::HitchSpec& h = m.scene.machine->hitch;
   fmt::print("hitch     {:g} m/s along [{:g} {:g} {:g}], vertical {}\n", h.speed, h.direction.x(),
              h.direction.y(), h.direction.z(),
@@ -111,6 +124,18 @@ void print_bed(const model::BedModel& b) {
                s.fill->bulk_density
                    ? fmt::format(", bulk density {:g} kg/m^3", *s.fill->bulk_density)
                    : "");
+  if (const auto& l = s.liquid)
+    fmt::print(
+        "  liquid  '{}': t_a {:g} s, t_c {:g} s, min gradient {:g}, solids start at {:g}, "
+        "saturation {:g}, droplets spent at {:g} of their volume\n",
+        l->material, l->absorption_time, l->conduction_time, l->min_gradient, l->initial_content,
+        l->saturation, l->min_volume_fraction);
+  for (const scene::SourceSpec& src : s.sources)
+    fmt::print("  source  {:<10} '{}' r = {:g} mm (sd {:g} mm), {}, from {:g} s\n", src.name,
+               src.material, src.radius * 1e3, src.radius_sd * 1e3,
+               src.rate > 0.0 ? fmt::format("{:g} per s", src.rate)
+                              : fmt::format("{:g} kg/s", src.mass_rate),
+               src.start);
   fmt::print("  file    {}\n", s.file.empty()
                                    ? "none (prepared every run)"
                                    : (fs::exists(s.file) ? s.file : s.file + " (not made yet)"));

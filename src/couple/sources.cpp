@@ -1,6 +1,8 @@
 // Particle sources in a run (see sources.h).
 #include "couple/sources.h"
 
+#include "dem/liquid.h"
+
 namespace tilth::couple {
 
 Sources::Sources(const model::Model& model) : model_(model) {
@@ -10,11 +12,18 @@ Sources::Sources(const model::Model& model) : model_(model) {
 }
 
 void Sources::emit(dem::State& bed, const mbd::Multibody* machine, double dt) {
-  for (dem::Stream& s : streams_) s.emit(bed);
-  if (!machine) return;
+  std::size_t made = 0;
+  for (dem::Stream& s : streams_) made += s.emit(bed);
+  if (machine) made += emit_nozzles(bed, *machine, dt);
+  // New particles get their liquid now, so the log's liquid account includes them at once.
+  if (made > 0 && model_.bed->dem->spec().liquid) dem::init_liquid(*model_.bed->dem, bed);
+}
+
+std::size_t Sources::emit_nozzles(dem::State& bed, const mbd::Multibody& machine, double dt) {
+  std::size_t made = 0;
   for (std::size_t k = 0; k < nozzles_.size(); ++k) {
     const model::NozzleModel& nm = model_.nozzles[k];
-    const mbd::LinkState ls = machine->link_state(nm.link);
+    const mbd::LinkState ls = machine.link_state(nm.link);
     dem::NozzlePose pose;
     pose.position = ls.pose * nm.position;
     pose.axis = (ls.pose.linear() * nm.direction).normalized();
@@ -22,10 +31,11 @@ void Sources::emit(dem::State& bed, const mbd::Multibody* machine, double dt) {
     // The nozzle point moves with the link: v_com + w x (p - com).
     pose.velocity = ls.v + ls.w.cross(pose.position - ls.com);
     pose.open =
-        nm.window_joint < 0 || dem::angle_window_open(machine->joint_position(nm.window_joint),
+        nm.window_joint < 0 || dem::angle_window_open(machine.joint_position(nm.window_joint),
                                                       nm.window_from, nm.window_to);
-    nozzles_[k].emit(bed, pose, dt);
+    made += nozzles_[k].emit(bed, pose, dt);
   }
+  return made;
 }
 
 std::vector<std::string> Sources::columns() const {

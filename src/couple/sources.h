@@ -24,6 +24,8 @@ class Sources {
   void sample(std::vector<double>& row) const;
 
  private:
+  std::size_t emit_nozzles(dem::State& bed, const mbd::Multibody& machine, double dt);
+
   const model::Model& model_;
   std::vector<dem::Stream> streams_;
   std::vector<dem::Nozzle> nozzles_;

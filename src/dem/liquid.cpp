@@ -67,7 +67,7 @@ void init_liquid(const Model& model, State& s) {
   }
   for (std::size_t i = 0; i < s.n; ++i) {
     if (!std::isnan(s.liquid[i])) continue;
-    s.liquid[i] = s.material[i] == l->material ? s.mass[i] : l->initial_content * s.mass[i];
+    s.liquid[i] = initial_liquid(model, s, i);
     s.liquid_initial[i] = s.liquid[i];
   }
   s.liquid_unset = false;

@@ -23,6 +23,13 @@ void init_liquid(const Model& model, State& s);
 // marked (liquid 0) and removed by the next neighbour rebuild, which it requests.
 void exchange_liquid(const Model& model, State& s);
 
+// The liquid particle i holds when made: all its mass for a droplet, initial_content of it
+// for a solid.
+inline double initial_liquid(const Model& model, const State& s, std::size_t i) {
+  const LiquidSpec& l = *model.spec().liquid;
+  return s.material[i] == l.material ? s.mass[i] : l.initial_content * s.mass[i];
+}
+
 // True when particle i is a liquid particle that has given all its liquid away.
 inline bool liquid_spent(const Model& model, const State& s, std::size_t i) {
   const auto& l = model.spec().liquid;

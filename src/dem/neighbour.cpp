@@ -175,7 +175,10 @@ void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& ke
     const bool out = !is_spent && !d.contains(s.x[i], s.y[i], s.z[i]);
     if (out) {
       mass_out += s.mass[i];
-      if (wet) s.removed_liquid += s.liquid[i];
+      // A particle made since the last exchange has no content yet: it leaves with its
+      // initial one.
+      if (wet)
+        s.removed_liquid += std::isnan(s.liquid[i]) ? initial_liquid(model, s, i) : s.liquid[i];
       ++s.removed;
     }
     spent += is_spent ? 1 : 0;

@@ -290,5 +290,23 @@ TEST(Liquid, ContentFollowsItsParticleThroughRebuildsAndBedFiles) {
   }
 }
 
+// A droplet made outside the domain (a nozzle still ahead of the bin) is removed by the next
+// rebuild before any exchange gave it a content: it must leave with its liquid, so the
+// account stays exact (it once added NaN).
+TEST(Liquid, ParticleLeavingBeforeItsFirstExchangeTakesItsLiquidAlong) {
+  const Model model(wet_spec(29.89));
+  State s;
+  s.add_sphere(Vec3(0.1, 0.1, 0.010), 0.010, 2300.0, 0);
+  init_liquid(model, s);
+  s.add_sphere(Vec3(-0.05, 0.1, 0.1), 0.005, 1000.0, 1);  // x < 0: outside
+  const double m = s.mass[1];
+  ASSERT_TRUE(std::isnan(s.liquid[1]));
+  step(model, s);
+  EXPECT_EQ(s.removed, 1u);
+  EXPECT_EQ(s.removed_liquid, m);
+  const LiquidTotals t = liquid_totals(model, s);
+  EXPECT_NEAR(t.total(), 0.0863 * s.mass[0] + m, 1e-15);
+}
+
 }  // namespace
 }  // namespace tilth::dem
