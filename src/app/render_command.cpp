@@ -46,11 +46,15 @@ int render_command(const RenderOptions& opt) {
     throw InputError({"--camera " + opt.camera, 0, 0}, "expected side, top, iso or follow");
   }
   if (opt.color != "material" && opt.color != "speed" && opt.color != "layer" &&
-      opt.color != "kind")
-    throw InputError(
-        {"--color " + opt.color, 0, 0},
-        "expected material, kind, speed or layer (a bed file carries no liquid or bonds)");
+      opt.color != "kind" && opt.color != "liquid")
+    throw InputError({"--color " + opt.color, 0, 0},
+                     "expected material, kind, speed, layer or liquid (a bed file carries no "
+                     "bonds)");
   dem::State bed = dem::load_bed(opt.state);
+  if (opt.color == "liquid" && bed.liquid.size() != bed.n)
+    throw InputError({opt.state, 0, 0},
+                     "--color liquid: this bed file holds no liquid (save it from a run with "
+                     "bed.liquid, e.g. output.snapshots)");
   render::Frame f;
   f.width = opt.width;
   f.height = opt.height;

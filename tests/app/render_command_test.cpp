@@ -50,8 +50,32 @@ TEST(RenderCommand, DrawsASavedBedAndCutsItWithASlab) {
   EXPECT_EQ(empty[2], corner[2]);
   // Bad options are bad input.
   EXPECT_EQ(run("render " + bed + " --slab 0,0,0,1,2"), 2);
-  EXPECT_EQ(run("render " + bed + " --color liquid"), 2);
+  EXPECT_EQ(run("render " + bed + " --color liquid"), 2);  // this file holds no liquid
   EXPECT_EQ(run("render " + (dir.path() / "missing.tbed").string()), 2);
+}
+
+// Colour by liquid content (dry dark, saturated bright on viridis): two spheres side by side,
+// the wetter one drawn brighter.
+TEST(RenderCommand, ColoursABedFileByLiquidContent) {
+  testing::TempDir dir;
+  dem::State s;
+  s.add_sphere(Vec3(-0.06, 0.0, 0.1), 0.05, 2300.0, 0);
+  s.add_sphere(Vec3(0.06, 0.0, 0.1), 0.05, 2300.0, 0);
+  s.liquid = {0.0 * s.mass[0], 0.28 * s.mass[1]};
+  s.liquid_initial = s.liquid;
+  std::string bed = (dir.path() / "wet.tbed").string();
+  dem::save_bed(s, bed);
+  std::string png = (dir.path() / "wet.png").string();
+  ASSERT_EQ(run("render " + bed + " -o " + png + " --width 240 --height 120 --camera side " +
+                "--color liquid"),
+            0);
+  render::Image img = render::read_png(png);
+  auto brightness = [&](int x) {
+    const std::uint8_t* p = pixel(img, x, 60);
+    return p[0] + p[1] + p[2];
+  };
+  // Side camera looks along +y: x to the right.
+  EXPECT_GT(brightness(180), brightness(60) + 150);
 }
 
 }  // namespace
