@@ -56,15 +56,16 @@ Moduli effective(double g1, double nu1, double g2, double nu2) {
           1.0 / (2.0 * (2.0 - nu1) * (1.0 + nu1) / e1 + 2.0 * (2.0 - nu2) * (1.0 + nu2) / e2)};
 }
 
-// DISABLED: the bound assumes the ground under the wheel is fixed, and loose grains are not:
-// measured omega R / v = 0.931 (slip +6.9 %) against a bound of 0.45 %. The grains under
-// the wheel creep forward (mean 0.9 mm, up to 3.3 mm, over the ~0.19 s a grain spends under
-// the 38 mm contact patch: u ~ 5 mm/s) and turn at 0.5-1.5 rad/s (r w ~ 10 mm/s), so their
-// tops, which the rim rolls on, move forward at ~15 mm/s = 7 % of v: the wheel rolls on
-// ball bearings, and the 6.9 % is the bed's motion, not slip at the contacts. Carrying
-// the tangential springs across the rim's facets (tried, 2026-12-16) changed it to 6.8 %.
-// A valid version measures the rim's velocity against the grain tops it touches (or uses
-// a bed that cannot roll); kept disabled until then, with the derivation in one place.
+// DISABLED: fails, measured omega R / v = 0.931 (slip +6.9 %) against a bound of 0.45 %.
+// Measured 2026-12-16 over the 16,431 rim-grain contacts logged in 0.75-3 s (velocities
+// along travel at the rim's contact point): the grain surface there moves forward at
+// 7.4 mm/s (3.7 % of v; grain centres at 3.7 mm/s, half of it: they roll on the floor,
+// a ball bearing), and the rim moves against the grain surface at 5.8 mm/s (2.9 % of v).
+// So about half of the 6.9 % is the bed's motion, which the bound ignores, and half is
+// relative motion at the contacts, ~100 times the creep the law allows at the traction a
+// free wheel needs (mu_r r / R = 0.011 of the load, far below mu = 0.81): unexplained.
+// Carrying the tangential springs across the rim's facets (tried) changed 6.9 % to 6.8 %.
+// Kept disabled, with the derivation in one place, until the contact slip is explained.
 TEST(Wheel, DISABLED_TowedWheelOnAGrainLayerRollsWithinTheSlipTheSinkageAndContactLawAllow) {
   TempDir dir;
   std::string path = dir.write("s.yaml", wheel_scene());
