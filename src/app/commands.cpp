@@ -136,6 +136,24 @@ void print_bed(const model::BedModel& b) {
                src.rate > 0.0 ? fmt::format("{:g} per s", src.rate)
                               : fmt::format("{:g} kg/s", src.mass_rate),
                src.start);
+  if (s.tube) {
+    const dem::TubeFill t = model::tube_fill(b);
+    fmt::print(
+        "  tube    {} spheres of '{}', r = {:g} mm: {} rings of {}, {:g} mm long, centres on a "
+        "circle of r {:g} mm; pitch along {:.4g} mm, chord around {:.4g} mm (gaps {:.3g} and "
+        "{:.3g} mm)\n",
+        b.fill_count, s.tube->material, t.sphere_radius * 1e3, t.rings, t.per_ring, t.length * 1e3,
+        t.ring_radius * 1e3, t.pitch() * 1e3, t.chord() * 1e3,
+        (t.pitch() - 2.0 * t.sphere_radius) * 1e3, (t.chord() - 2.0 * t.sphere_radius) * 1e3);
+  }
+  if (const auto& bo = b.bonds)
+    fmt::print(
+        "  bonds   '{}' pairs closer than {:g} mm at t = {:g} s: k_n {:g}, k_t {:g} N/m^3, R_B "
+        "{:g} "
+        "mm, sigma_max {:g}, tau_max {:g} Pa, damping {:g}\n",
+        s.materials[static_cast<std::size_t>(bo->material)].name, bo->max_gap * 1e3, bo->at,
+        bo->params.normal_stiffness, bo->params.shear_stiffness, bo->params.radius * 1e3,
+        bo->params.normal_strength, bo->params.shear_strength, bo->params.damping);
   fmt::print("  file    {}\n", s.file.empty()
                                    ? "none (prepared every run)"
                                    : (fs::exists(s.file) ? s.file : s.file + " (not made yet)"));
@@ -157,6 +175,11 @@ void print_cost(const model::Model& m, std::unique_ptr<dem::State> bed) {
   sim.advance(static_cast<double>(probe) * m.base_dt());
   double per_step = seconds_since(t0) / static_cast<double>(std::max(1L, probe));
   if (sim.has_bed()) bytes = std::max(bytes, sim.bed().bytes());
+  if (const dem::Bonds* b = sim.bonds())
+    fmt::print("bonds     {} formed ({:.1f} per particle), {:.1f} MB\n", b->size() + b->broken,
+               2.0 * static_cast<double>(b->size() + b->broken) /
+                   static_cast<double>(std::max<std::size_t>(1, particles)),
+               static_cast<double>(b->bytes()) / 1e6);
   fmt::print("time      end {:g} s: {} steps of {:g} s{}\n", m.scene.time.end, m.base_steps(),
              m.base_dt(),
              m.has_machine() && m.bed ? fmt::format(", Bullet every {} (mbd_dt {:g} s)",
@@ -202,6 +225,10 @@ int check_command(const RunOptions& opt) {
       couple::BedReport report;
       bed = couple::obtain_bed(*m.bed, false, report);
       fmt::print("particles {} from the saved bed\n", bed->n);
+    } else if (m.bed->spec.tube) {
+      couple::BedReport report;
+      bed = couple::prepare_bed(*m.bed, report);
+      fmt::print("particles {} in the tube\n", bed->n);
     } else if (!m.bed->spec.fill) {
       couple::throw_no_bed_file(*m.bed);
     } else {
@@ -220,8 +247,8 @@ int check_command(const RunOptions& opt) {
 int prepare_command(const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   model::Model m = load(opt);
-  if (!m.bed || !m.bed->spec.fill)
-    throw InputError({opt.scene, 0, 0}, "tilth prepare needs a scene with bed.fill");
+  if (!m.bed || !(m.bed->spec.fill || m.bed->spec.tube))
+    throw InputError({opt.scene, 0, 0}, "tilth prepare needs a scene with bed.fill or bed.tube");
   couple::BedReport report;
   auto progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
   auto bed = couple::obtain_bed(*m.bed, true, report, progress);

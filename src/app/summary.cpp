@@ -47,6 +47,7 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
     sj["mean"] = s.mean();
     sj["min"] = s.min;
     sj["max"] = s.max;
+    sj["max_at_s"] = s.max_at;
     sj["rms"] = s.rms();
     signals[sim.columns()[i]] = sj;
   }

@@ -49,6 +49,8 @@ inline constexpr Dimension kLinearStiffness = Dimension::of(1, 0, -2, 0);    // 
 inline constexpr Dimension kLinearDamping = Dimension::of(1, 0, -1, 0);      // N s/m
 inline constexpr Dimension kAngularStiffness = Dimension::of(1, 2, -2, -1);  // N m/rad
 inline constexpr Dimension kAngularDamping = Dimension::of(1, 2, -1, -1);    // N m s/rad
+// Stiffness per area of a bond's cross-section (SPEC M3 k_n, k_t).
+inline constexpr Dimension kStiffnessPerArea = Dimension::of(1, -2, -2, 0);  // N/m^3
 }  // namespace dim
 
 struct Quantity {

@@ -60,8 +60,32 @@ void measure(const model::BedModel& bed, const dem::State& s, BedReport& r) {
 
 }  // namespace
 
+namespace {
+
+// A tube (bed.tube) is made where the scene puts it and not settled: it is to be bonded as
+// it is, its rest shape the straight tube (docs/bonds.md).
+std::unique_ptr<dem::State> make_tube(const model::BedModel& bed, BedReport& r,
+                                      const std::function<void(const std::string&)>& progress) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto state = std::make_unique<dem::State>();
+  const dem::TubeFill tf = model::tube_fill(bed);
+  dem::fill_tube(*state, tf);
+  if (progress)
+    progress(
+        fmt::format("bed: a tube of {} spheres ({} rings of {}; pitch {:.4g} mm, chord {:.4g} "
+                    "mm)",
+                    state->n, tf.rings, tf.per_ring, tf.pitch() * 1e3, tf.chord() * 1e3));
+  r.settled = true;
+  measure(bed, *state, r);
+  r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return state;
+}
+
+}  // namespace
+
 std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r,
                                         const std::function<void(const std::string&)>& progress) {
+  if (bed.spec.tube) return make_tube(bed, r, progress);
   auto t0 = std::chrono::steady_clock::now();
   const scene::BedSpec& b = bed.spec;
   const scene::FillSpec& f = *b.fill;
@@ -114,14 +138,15 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
 bool saved_bed_usable(const model::BedModel& bed) {
   const std::string& file = bed.spec.file;
   if (file.empty() || !std::filesystem::exists(file)) return false;
-  return !bed.spec.fill || read_text(file + ".recipe") == bed.recipe;
+  return !(bed.spec.fill || bed.spec.tube) || read_text(file + ".recipe") == bed.recipe;
 }
 
 void throw_no_bed_file(const model::BedModel& bed) {
-  throw InputError(bed.spec.file_where,
-                   fmt::format("bed file '{}' does not exist, and without a bed.fill there is "
-                               "no recipe to make it",
-                               bed.spec.file));
+  throw InputError(
+      bed.spec.file_where,
+      fmt::format("bed file '{}' does not exist, and without a bed.fill (or tube) there is "
+                  "no recipe to make it",
+                  bed.spec.file));
 }
 
 void check_loaded_time_step(const model::BedModel& bed, const dem::State& state) {
@@ -154,7 +179,7 @@ std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, B
     }
     if (progress) progress(fmt::format("bed: {} was made by another recipe; preparing anew", file));
   }
-  if (!bed.spec.fill) throw_no_bed_file(bed);
+  if (!bed.spec.fill && !bed.spec.tube) throw_no_bed_file(bed);
   auto state = prepare_bed(bed, r, progress);
   if (!file.empty()) {
     std::filesystem::path dir = std::filesystem::path(file).parent_path();

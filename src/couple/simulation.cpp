@@ -14,13 +14,16 @@
 
 namespace tilth::couple {
 
-void SignalStats::add(double v) {
-  if (count == 0) min = max = v;
+void SignalStats::add(double v, double t) {
+  if (count == 0 || v > max) {
+    max = v;
+    max_at = t;
+  }
+  if (count == 0) min = v;
   ++count;
   sum += v;
   sum_sq += v * v;
   min = std::min(min, v);
-  max = std::max(max, v);
 }
 
 double SignalStats::rms() const {
@@ -56,6 +59,10 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
   if (bed_) surface0_ = surface_height(*bed_);
   // The solids get their starting liquid content now (a settled bed file holds none).
   if (bed_ && model.bed->dem->spec().liquid) dem::init_liquid(*model.bed->dem, *bed_);
+  if (bed_ && model.bed->bonds) {
+    bonds_ = std::make_unique<dem::Bonds>();
+    form_bonds_when_due();
+  }
 
   columns_.push_back("t");
   if (mbd_) {
@@ -89,6 +96,8 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
     for (const char* c : {"bed.liquid_in_flight", "bed.liquid_absorbed", "bed.liquid_in_solids",
                           "bed.liquid_removed", "bed.droplets_spent"})
       columns_.emplace_back(c);
+  if (bonds_)
+    for (const char* c : {"bed.bonds", "bed.bonds_broken"}) columns_.emplace_back(c);
   if (model.bed) {
     auto s = std::make_unique<Sources>(model);
     if (!s->empty()) {
@@ -168,6 +177,10 @@ std::vector<double> Simulation::sample() const {
       for (double x : {t.in_flight, t.absorbed, t.in_solids, t.removed}) v.push_back(x);
       v.push_back(static_cast<double>(bed_->spent));
     }
+    if (bonds_) {
+      v.push_back(static_cast<double>(bonds_->size()));
+      v.push_back(static_cast<double>(bonds_->broken));
+    }
     if (sources_) sources_->sample(v);
   }
   return v;
@@ -178,7 +191,7 @@ void Simulation::log_row() {
   // The start row carries no efforts yet: statistics cover the rows after it (and after
   // output.stats_from, the start of the steady part).
   if (steps_ > 0 && v[0] >= model_.scene.output.stats_from - 1e-12)
-    for (std::size_t i = 0; i < v.size(); ++i) stats_[i].add(v[i]);
+    for (std::size_t i = 0; i < v.size(); ++i) stats_[i].add(v[i], v[0]);
   if (log_) log_->row(v);
   if (on_row) on_row(v);
 }
@@ -207,12 +220,32 @@ std::string Simulation::write_snapshot(const std::string& name) const {
   return path;
 }
 
+void Simulation::form_bonds_when_due() {
+  const model::BondModel& bm = *model_.bed->bonds;
+  // Why half a step: the formation time is met by the step nearest to it.
+  if (bonds_formed_ || bed_->time + 0.5 * model_.bed->dem->dt() < bm.at) return;
+  const auto material = static_cast<std::uint16_t>(bm.material);
+  dem::form_bonds(
+      *bed_, *bonds_, bm.params, [&](std::size_t i) { return bed_->material[i] == material; },
+      bm.max_gap);
+  bonds_formed_ = true;
+}
+
+void Simulation::dem_step(dem::MeshWalls* meshes) {
+  if (bonds_) {
+    form_bonds_when_due();
+    dem::advance_bonded(*model_.bed->dem, *bed_, *bonds_, 1, meshes);
+  } else {
+    dem::step(*model_.bed->dem, *bed_, meshes);
+  }
+}
+
 void Simulation::step() {
   if (!bed_) {
     mbd_->step();
   } else if (!mbd_) {
     if (sources_) sources_->emit(*bed_, nullptr, model_.bed->dem->dt());
-    dem::step(*model_.bed->dem, *bed_);
+    dem_step(nullptr);
   } else {
     // Coupled: k DEM steps with the walls following the links, then one Bullet step
     // under the averaged wrench (LinkWalls).
@@ -224,7 +257,7 @@ void Simulation::step() {
       // dem::step computes forces at the end of its step: walls go where they will be then.
       walls_->place(static_cast<double>(j + 1) * dt);
     }
-    dem::step(*model_.bed->dem, *bed_, walls_ ? &walls_->walls() : nullptr);
+    dem_step(walls_ ? &walls_->walls() : nullptr);
     if (walls_) walls_->accumulate();
     if (j == coupling_ - 1) {
       if (walls_) walls_->apply(*mbd_);

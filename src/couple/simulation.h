@@ -11,6 +11,7 @@
 #include "couple/frame_probe.h"
 #include "couple/link_walls.h"
 #include "couple/sources.h"
+#include "dem/bonds.h"
 #include "dem/state.h"
 #include "mbd/multibody.h"
 #include "model/model.h"
@@ -23,7 +24,8 @@ struct SignalStats {
   long count = 0;
   double sum = 0.0, sum_sq = 0.0;
   double min = 0.0, max = 0.0;
-  void add(double v);
+  double max_at = 0.0;  // s, time of the (first) largest value (e.g. a peak force)
+  void add(double v, double t = 0.0);
   double mean() const { return count ? sum / static_cast<double>(count) : 0.0; }
   double rms() const;
 };
@@ -48,6 +50,8 @@ class Simulation {
   const dem::State& bed() const { return *bed_; }
   dem::State& bed() { return *bed_; }
   const LinkWalls* walls() const { return walls_.get(); }
+  // The bonds (bed.bonds), or nullptr: none in the scene, or not formed yet.
+  const dem::Bonds* bonds() const { return bonds_formed_ ? bonds_.get() : nullptr; }
 
   const std::vector<std::string>& columns() const { return columns_; }
   // Statistics per logged column (same order as columns()), over the logged rows.
@@ -61,6 +65,10 @@ class Simulation {
 
  private:
   void step();
+  // One DEM step, with the bond pass after the contact forces when there are bonds.
+  void dem_step(dem::MeshWalls* meshes);
+  // Bonds the scene's pairs (bed.bonds) once the time reaches bed.bonds.at.
+  void form_bonds_when_due();
   std::vector<double> sample() const;
   void log_row();
   void probes();
@@ -69,9 +77,11 @@ class Simulation {
   std::unique_ptr<mbd::Multibody> mbd_;
   std::unique_ptr<dem::State> bed_;
   std::unique_ptr<LinkWalls> walls_;
-  std::unique_ptr<Sources> sources_;  // when the scene has streams or nozzles
-  int coupling_ = 1;                  // DEM steps per Bullet step
-  double surface0_ = 0.0;             // m, the bed's surface at the start
+  std::unique_ptr<Sources> sources_;   // when the scene has streams or nozzles
+  std::unique_ptr<dem::Bonds> bonds_;  // when the scene has bed.bonds
+  bool bonds_formed_ = false;
+  int coupling_ = 1;       // DEM steps per Bullet step
+  double surface0_ = 0.0;  // m, the bed's surface at the start
   long steps_ = 0;
   std::vector<std::string> columns_;
   std::unique_ptr<post::CsvLog> log_;

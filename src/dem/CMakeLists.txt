@@ -3,7 +3,8 @@
 # Triangle-mesh wall geometry (src/dem/mesh); the force law is applied in mesh_walls.cpp.
 add_subdirectory(mesh)
 add_library(tilth_dem model.cpp state.cpp neighbour.cpp step.cpp timestep.cpp bed.cpp
-  mesh_walls.cpp liquid.cpp factory.cpp bonds.cpp bond_form.cpp)
+  mesh_walls.cpp liquid.cpp factory.cpp bonds.cpp bond_form.cpp
+  tube.cpp)
 target_link_libraries(tilth_dem PUBLIC tilth_core tilth_dem_mesh OpenMP::OpenMP_CXX
   PRIVATE tilth_warnings)
 # -fno-math-errno -fno-trapping-math: sqrt without the errno branch and selects instead of

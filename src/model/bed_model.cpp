@@ -1,5 +1,7 @@
 #include "model/bed_model.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "dem/bed.h"
@@ -37,6 +39,22 @@ dem::LatticeFill lattice_fill(const BedModel& bm) {
   return lf;
 }
 
+dem::TubeFill tube_fill(const BedModel& bm) {
+  const scene::TubeSpec& t = *bm.spec.tube;
+  dem::TubeFill tf;
+  tf.centre = t.centre;
+  tf.axis = t.axis;
+  tf.sphere_radius = t.radius;
+  tf.ring_radius = 0.5 * (t.outer_diameter - t.wall);
+  tf.length = t.length;
+  tf.rings = t.rings;
+  tf.per_ring = t.per_ring;
+  tf.angle = t.angle;
+  tf.material = bm.fill_material;
+  tf.density = bm.spec.materials[static_cast<std::size_t>(bm.fill_material)].density;
+  return tf;
+}
+
 BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
                      std::span<const scene::NozzleSpec> nozzles) {
   BedModel bm;
@@ -46,6 +64,13 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
     ms.materials.push_back({m.name, m.density, m.shear_modulus, m.poisson});
   const int wall = material_or_fail(b, b.wall_material, b.wall_where);
   if (b.fill) bm.fill_material = material_or_fail(b, b.fill->material, b.fill->material_where);
+  if (b.tube) {
+    bm.fill_material = material_or_fail(b, b.tube->material, b.tube->material_where);
+    if (bm.fill_material == wall)
+      throw InputError(b.tube->material_where,
+                       fmt::format("'{}' is the bin's material: the tube is made of particles",
+                                   b.tube->material));
+  }
 
   // Pairs: each unordered pair once; pairs no particle can take part in (wall-wall) may be
   // left out and get a neutral entry, every other missing pair is an error.
@@ -119,6 +144,25 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
     source_kinds.push_back({mi, shrink * (nz.radius - 3.0 * nz.radius_sd)});
     fastest = std::max(fastest, nz.speed);
   }
+  if (const auto& bs = b.bonds) {
+    BondModel bond;
+    bond.material = material_or_fail(b, bs->material, bs->material_where);
+    if (!in_particles[static_cast<std::size_t>(bond.material)] || bond.material == wall)
+      throw InputError(bs->material_where,
+                       fmt::format("bed.bonds joins particles of '{}', but no particle of the bed "
+                                   "is made of it (the fill, tube or a source makes particles)",
+                                   bs->material));
+    bond.params.normal_stiffness = bs->normal_stiffness;
+    bond.params.shear_stiffness = bs->shear_stiffness;
+    bond.params.normal_strength = bs->normal_strength;
+    bond.params.shear_strength = bs->shear_strength;
+    bond.params.radius = bs->radius;
+    bond.params.damping = bs->damping;
+    bond.params.torsion_factor = bs->torsion_factor;
+    bond.max_gap = bs->max_gap;
+    bond.at = bs->at;
+    bm.bonds = bond;
+  }
   for (int a = 0; a < nm; ++a)
     for (int c = a; c < nm; ++c) {
       if (table[static_cast<std::size_t>(a * nm + c)]) continue;
@@ -137,9 +181,12 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
   ms.gravity = gravity;
   ms.max_overlap_fraction = b.max_overlap;
   ms.rolling = b.rolling == "none" ? dem::RollingModel::kNone : dem::RollingModel::kConstantTorque;
-  const double fill_top =
+  double fill_top =
       b.fill ? (b.fill->region ? (*b.fill->region)[1].z() : b.bin_lo.z() + b.fill->height)
              : b.bin_hi.z();
+  if (b.tube)
+    fill_top = b.tube->centre.z() + 0.5 * b.tube->length * std::abs(b.tube->axis.z()) +
+               0.5 * b.tube->outer_diameter;
   // Why the margins: particles thrown above the bin or past its ends are lost, not tracked.
   ms.domain.lo = b.bin_lo - Vec3(0.0, 0.0, 0.05);
   ms.domain.hi = Vec3(b.bin_hi.x(), b.bin_hi.y(), std::max(b.bin_hi.z(), fill_top) + 1.0);
@@ -149,6 +196,10 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
   if (b.fill) {
     bm.kinds.push_back({bm.fill_material, b.fill->radius * (1.0 - b.fill->radius_spread)});
     bm.fill_count = dem::lattice_count(lattice_fill(bm));
+  }
+  if (b.tube) {
+    bm.kinds.push_back({bm.fill_material, b.tube->radius});
+    bm.fill_count = tube_fill(bm).count();
   }
   bm.kinds.insert(bm.kinds.end(), source_kinds.begin(), source_kinds.end());
   if (fastest > 0.0) {
@@ -199,6 +250,14 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
         f.material, f.radius, f.radius_spread, f.height, f.pitch_factor, f.jitter,
         f.bulk_density ? fmt::format("{:.17g}", *f.bulk_density) : "none", f.cube, f.settle_energy,
         f.settle_time, f.seed);
+  }
+  if (b.tube) {
+    const scene::TubeSpec& t = *b.tube;
+    r += fmt::format(
+        "tube {} {:.17g} {:.17g} {:.17g} {:.17g} {} {} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} "
+        "{:.17g} {:.17g}\n",
+        t.material, t.radius, t.length, t.outer_diameter, t.wall, t.rings, t.per_ring, t.axis.x(),
+        t.axis.y(), t.axis.z(), t.centre.x(), t.centre.y(), t.centre.z(), t.angle);
   }
   bm.recipe = r;
   return bm;

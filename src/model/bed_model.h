@@ -3,19 +3,30 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "core/vec.h"
 #include "dem/bed.h"
+#include "dem/bond_law.h"
 #include "dem/factory.h"
 #include "dem/model.h"
 #include "dem/timestep.h"
+#include "dem/tube.h"
 #include "scene/bed_spec.h"
 #include "scene/spec.h"
 
 namespace tilth::model {
+
+// bed.bonds compiled: the law's parameters and which pairs get bonded, when.
+struct BondModel {
+  dem::BondParams params;
+  int material = -1;     // index into dem->materials(): particles of it are bonded
+  double max_gap = 0.0;  // m, surface gap below which a pair is bonded
+  double at = 0.0;       // s, when the bonds form
+};
 
 struct BedModel {
   scene::BedSpec spec;
@@ -23,8 +34,9 @@ struct BedModel {
   std::vector<dem::ParticleKind> kinds;   // what the fill makes (for the step estimate)
   dem::StepEstimate step;                 // Rayleigh and Hertz estimates, chosen dt
   bool dt_auto = false;
-  int fill_material = -1;                // index into dem->materials()
-  std::size_t fill_count = 0;            // spheres the lattice fill makes
+  int fill_material = -1;                // index into dem->materials() (fill or tube)
+  std::size_t fill_count = 0;            // spheres the lattice fill (or the tube) makes
+  std::optional<BondModel> bonds;        // only with bed.bonds
   std::vector<dem::StreamSpec> streams;  // bed.sources, in scene order
   // Everything that decides the settled bed, as text: a saved bed is reused only when its
   // recipe is the same.
@@ -33,6 +45,8 @@ struct BedModel {
 
 // The lattice the fill makes (region, radii, density, seed).
 dem::LatticeFill lattice_fill(const BedModel& bed);
+// The tube bed.tube makes (needs spec.tube).
+dem::TubeFill tube_fill(const BedModel& bed);
 
 // Checks names against the material table and the time step against its stable limit;
 // throws InputError pointing into the scene.

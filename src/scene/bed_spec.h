@@ -49,6 +49,38 @@ struct FillSpec {
   std::uint64_t seed = 1;
 };
 
+// bed.tube: a hollow tube of spheres (the straw of SPEC M3), rings of `per_ring` spheres
+// on the mid-wall circle, `rings` rings evenly along the axis; made at the start, unsettled.
+struct TubeSpec {
+  std::string material;
+  SourceLocation where, material_where;
+  double radius = 0.0;          // m, sphere radius
+  double length = 0.0;          // m, end to end (outer faces of the end rings' spheres)
+  double outer_diameter = 0.0;  // m
+  double wall = 0.0;            // m, wall thickness; the spheres sit on (D - wall) / 2
+  int rings = 0, per_ring = 0;
+  Vec3 axis = Vec3::UnitX();   // unit
+  Vec3 centre = Vec3::Zero();  // m, the tube's middle
+  double angle = 0.0;          // rad, of the first sphere of each ring from the lowest point
+};
+
+// bed.bonds: bonded-particle model (SPEC M3 bond law, docs/bonds.md): which particles are
+// bonded, within what gap, when, with what parameters.
+struct BondsSpec {
+  SourceLocation where;
+  std::string material;  // particles of this material are bonded to each other
+  SourceLocation material_where;
+  double normal_stiffness = 0.0;  // N/m^3, k_n
+  double shear_stiffness = 0.0;   // N/m^3, k_t
+  double radius = 0.0;            // m, R_B
+  double normal_strength = 0.0;   // Pa, sigma_max
+  double shear_strength = 0.0;    // Pa, tau_max
+  double damping = 0.0;           // 1, zeta
+  double torsion_factor = 2.0;    // 1, c of the torsion term (SPEC: 2)
+  double max_gap = 0.0;           // m, surface gap below which a pair is bonded
+  double at = 0.0;                // s, when the bonds form
+};
+
 // The liquid-transfer model of SPEC M1 (dem/liquid.h); defaults are the SPEC's values.
 struct LiquidModelSpec {
   std::string material;  // the liquid's material; every other particle material is a solid
@@ -89,6 +121,8 @@ struct BedSpec {
   std::string wall_material;
   SourceLocation wall_where;
   std::optional<FillSpec> fill;
+  std::optional<TubeSpec> tube;    // instead of fill: a bonded straw and the like
+  std::optional<BondsSpec> bonds;  // absent: no bonds, nothing allocated for them
   std::optional<LiquidModelSpec> liquid;
   std::vector<SourceSpec> sources;
   std::string file;  // where the settled bed is kept ("" = nowhere)

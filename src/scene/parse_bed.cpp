@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "scene/parse_bed.h"
+#include "scene/parse_bonded.h"
 #include "scene/parse_sources.h"
 #include "scene/spec.h"
 
@@ -129,6 +130,15 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
         fr->fail("region", "the fill region must lie inside the bin");
     }
   }
+  if (auto tr = r.optional_map("tube")) {
+    if (b.fill) r.fail("tube", "give fill: (a lattice) or tube: (a tube of spheres), not both");
+    b.tube = read_tube(*tr);
+    const Vec3 c = b.tube->centre;
+    if ((c.array() < b.bin_lo.array()).any() ||
+        (c.head<2>().array() > b.bin_hi.head<2>().array()).any())
+      tr->fail("centre", "the tube's centre must lie inside the bin");
+  }
+  if (auto br = r.optional_map("bonds")) b.bonds = read_bonds(*br);
   if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);
   for (auto& [name, sr] : r.named_maps("sources")) b.sources.push_back(read_source(name, sr));
   b.max_overlap =
@@ -140,8 +150,9 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
     b.file = p.lexically_normal().string();
   }
   r.finish();
-  if (!b.fill && b.file.empty())
-    r.fail("fill", "a bed needs a fill: (how to make it) or a file: (a bed saved before)");
+  if (!b.fill && !b.tube && b.file.empty())
+    r.fail("fill",
+           "a bed needs a fill: or a tube: (how to make it) or a file: (a bed saved before)");
   return b;
 }
 

@@ -31,6 +31,7 @@ std::string describe(Dimension d) {
       {dim::kLinearDamping, "a damping (e.g. 100 N*s/m)"},
       {dim::kAngularStiffness, "a rotational stiffness (e.g. 50 N*m/rad)"},
       {dim::kAngularDamping, "a rotational damping (e.g. 2 N*m*s/rad)"},
+      {dim::kStiffnessPerArea, "a stiffness per area (e.g. 3.04e10 N/m^3)"},
   };
   for (const Named& n : names)
     if (n.d == d) return n.words;

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "bending_rig.h"
 #include "m1_model.h"
 #include "test_rigs.h"
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
     if (!out.empty()) {
       auto files = generate_all();
       files.merge(generate_rigs());
+      files.merge(generate_bending_rig());
       for (const auto& [rel, bytes] : files) {
         const fs::path path = fs::path(out) / rel;
         fs::create_directories(path.parent_path());
