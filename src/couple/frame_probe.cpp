@@ -24,7 +24,8 @@ FrameProbe::FrameProbe(const model::Model& model, const scene::FramesSpec& spec,
 }
 
 render::SphereSet ParticleColouring::set(const dem::State& bed, const std::string& color,
-                                         const std::vector<std::string>& material_names) {
+                                         const std::vector<std::string>& material_names,
+                                         const dem::Bonds* bonds) {
   const std::size_t n = bed.n;
   render::SphereSet s;
   s.x = std::span<const double>(bed.x.data(), n);
@@ -37,6 +38,22 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
       scalar_[i] = std::sqrt(bed.vx[i] * bed.vx[i] + bed.vy[i] * bed.vy[i] + bed.vz[i] * bed.vz[i]);
     s.map = render::ColourMap::viridis;
     s.label = "speed [m/s]";
+  } else if (color == "bond") {
+    // Intact bonds per particle: a broken straw shows its cut as a band of fewer bonds.
+    std::fill(scalar_.begin(), scalar_.end(), 0.0);
+    double most = 1.0;
+    if (bonds) {
+      std::vector<std::uint32_t> index(bed.next_id, dem::kNone);
+      for (std::size_t i = 0; i < n; ++i) index[bed.id[i]] = static_cast<std::uint32_t>(i);
+      for (std::size_t k = 0; k < bonds->size(); ++k)
+        for (std::uint32_t id : {bonds->id_a[k], bonds->id_b[k]})
+          if (id < index.size() && index[id] != dem::kNone) scalar_[index[id]] += 1.0;
+      for (double c : scalar_) most = std::max(most, c);
+    }
+    s.map = render::ColourMap::viridis;
+    s.scalar_min = 0.0;
+    s.scalar_max = most;
+    s.label = "intact bonds per particle";
   } else if (color == "liquid") {
     // Liquid content (mass fraction); droplets (all liquid) show at the top of the scale.
     const bool wet = bed.liquid.size() == n;
@@ -72,7 +89,8 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
   return s;
 }
 
-render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State* bed, double time) {
+render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State* bed, double time,
+                                const dem::Bonds* bonds) {
   render::Frame f;
   f.width = spec_.width;
   f.height = spec_.height;
@@ -106,7 +124,7 @@ render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State*
   if (bed && bed->n > 0) {
     std::vector<std::string> names;
     for (const auto& m : model_.bed->dem->materials()) names.push_back(m.name);
-    f.spheres.push_back(colouring_.set(*bed, spec_.color, names));
+    f.spheres.push_back(colouring_.set(*bed, spec_.color, names, bonds));
     const scene::BedSpec& b = model_.bed->spec;
     render::BoxOutline bin;
     bin.lo = b.bin_lo;
@@ -139,8 +157,8 @@ render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State*
 }
 
 void FrameProbe::write(const mbd::Multibody* machine, const dem::State* bed, double time,
-                       long index) {
-  renderer_->render_png(build(machine, bed, time),
+                       long index, const dem::Bonds* bonds) {
+  renderer_->render_png(build(machine, bed, time, bonds),
                         std::filesystem::path(folder_) / fmt::format("{:06d}.png", index));
   ++written_;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/bonds.h"
 #include "dem/state.h"
 #include "mbd/multibody.h"
 #include "model/model.h"
@@ -18,8 +19,10 @@ namespace tilth::couple {
 class ParticleColouring {
  public:
   // The returned set refers to `bed` and to this object's buffer: both must outlive it.
+  // `bonds`: for the colouring by bond state (intact bonds per particle); may be null.
   render::SphereSet set(const dem::State& bed, const std::string& color,
-                        const std::vector<std::string>& material_names);
+                        const std::vector<std::string>& material_names,
+                        const dem::Bonds* bonds = nullptr);
 
  private:
   std::vector<double> scalar_;
@@ -31,11 +34,13 @@ class FrameProbe {
  public:
   FrameProbe(const model::Model& model, const scene::FramesSpec& spec, std::string folder);
   // Renders the current state (either part may be absent) as frame number `index`.
-  void write(const mbd::Multibody* machine, const dem::State* bed, double time, long index);
+  void write(const mbd::Multibody* machine, const dem::State* bed, double time, long index,
+             const dem::Bonds* bonds = nullptr);
   int written() const { return written_; }
 
  private:
-  render::Frame build(const mbd::Multibody* machine, const dem::State* bed, double time);
+  render::Frame build(const mbd::Multibody* machine, const dem::State* bed, double time,
+                      const dem::Bonds* bonds);
 
   const model::Model& model_;
   scene::FramesSpec spec_;

@@ -206,7 +206,7 @@ void Simulation::probes() {
     next_snapshot_step_ += snapshot_every_steps_;
   }
   if (frames_ && steps_ >= next_frame_step_) {
-    frames_->write(mbd_.get(), bed_.get(), time(), steps_ / frame_every_steps_);
+    frames_->write(mbd_.get(), bed_.get(), time(), steps_ / frame_every_steps_, bonds_.get());
     next_frame_step_ += frame_every_steps_;
   }
 }

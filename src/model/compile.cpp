@@ -236,11 +236,12 @@ Model compile(const scene::SceneSpec& s) {
     // error, not a silent fallback.
     const scene::FramesSpec& f = *s.output.frames;
     const bool has_liquid = s.bed && s.bed->liquid;
-    if ((f.color == "liquid" && !has_liquid) || f.color == "bond")
+    const bool has_bonds = s.bed && s.bed->bonds;
+    if ((f.color == "liquid" && !has_liquid) || (f.color == "bond" && !has_bonds))
       throw InputError(f.color_where,
                        fmt::format("output.frames.color: '{}' needs a bed with {}, which this "
                                    "scene does not have",
-                                   f.color, f.color == "liquid" ? "bed.liquid" : "bonds"));
+                                   f.color, f.color == "liquid" ? "bed.liquid" : "bed.bonds"));
     if (f.color != "material" && !s.bed)
       throw InputError(f.color_where,
                        "output.frames.color colours particles: this scene has no bed");

@@ -10,7 +10,9 @@
 #include <fmt/format.h>
 
 #include "couple/bed_source.h"
+#include "couple/frame_probe.h"
 #include "couple/simulation.h"
+#include "dem/bonds.h"
 #include "support/scene_fixture.h"
 
 namespace tilth {
@@ -132,6 +134,34 @@ TEST(BondScene, BentBeamKeepsItsBondsBelowSigmaMaxAndBreaksThemAbove) {
              formed, broken, peak);
   EXPECT_GT(broken, 0.0);
   EXPECT_EQ(weak[column(cols, "bed.bonds")] + broken, formed);
+}
+
+// Frames coloured by bond state: intact bonds per particle (issue 5). Three spheres in a
+// row, the first two touching and bonded, the third apart: 1, 1, 0.
+TEST(BondScene, FramesColourParticlesByTheirIntactBonds) {
+  dem::State s;
+  s.add_sphere(Vec3(0, 0, 0), 0.001, 241.0, 0);
+  s.add_sphere(Vec3(0.002, 0, 0), 0.001, 241.0, 0);
+  s.add_sphere(Vec3(0.01, 0, 0), 0.001, 241.0, 0);
+  dem::Bonds bonds;
+  dem::BondParams p;
+  p.normal_stiffness = p.shear_stiffness = 1e10;
+  p.radius = 0.5e-3;
+  p.normal_strength = p.shear_strength = 1e8;
+  ASSERT_EQ(dem::form_bonds(
+                s, bonds, p, [](std::size_t) { return true; }, 1e-4),
+            1u);
+  couple::ParticleColouring colouring;
+  const render::SphereSet set = colouring.set(s, "bond", {"straw"}, &bonds);
+  ASSERT_EQ(set.scalar.size(), 3u);
+  EXPECT_EQ(set.scalar[0], 1.0);
+  EXPECT_EQ(set.scalar[1], 1.0);
+  EXPECT_EQ(set.scalar[2], 0.0);
+  // A scene with bonds may ask for it; one without is refused (compile.cpp).
+  EXPECT_NO_THROW(testing::compile_scene(kStraw, {{"output.frames.color", "bond"}}));
+  EXPECT_THROW(
+      testing::compile_scene(kStraw, {{"output.frames.color", "bond"}, {"bed.bonds", "~"}}),
+      InputError);
 }
 
 }  // namespace
