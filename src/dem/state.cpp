@@ -38,7 +38,9 @@ std::uint32_t State::add_sphere(const Vec3& pos, double r, double density, int m
   // The list stays valid for the particles it holds (a new one only appends): the next
   // step rebuilds it and keeps their contact history.
   nl.rebuild_requested = true;
-  forces_valid = false;
+  // The forces stay valid: a particle made where it touches nothing (sources) has no
+  // contact force. Dropping them would make the next step recompute the pass at the old
+  // positions, advancing every contact spring twice in that step.
   return next_id++;
 }
 

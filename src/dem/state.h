@@ -75,8 +75,10 @@ struct State {
 
   NeighbourList nl;
 
-  // Append a solid sphere at rest (or with the given velocity); returns its id.
-  // Invalidates the neighbour list.
+  // Append a solid sphere at rest (or with the given velocity); returns its id. The next
+  // step rebuilds the neighbour list (keeping the contact history). Forces already computed
+  // stay valid (the new sphere's are zero): add spheres where they touch nothing, or into a
+  // state whose forces are not yet computed.
   std::uint32_t add_sphere(const Vec3& pos, double r, double density, int material,
                            const Vec3& vel = Vec3::Zero(), const Vec3& omega = Vec3::Zero());
   void reserve(std::size_t count);
