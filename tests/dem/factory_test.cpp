@@ -193,8 +193,8 @@ TEST(Factory, CrankAngleWindowsOpenAndCloseTheValvesAtTheRightAngles) {
 
 // A particle added far away must not reset the tangential springs of the others (the
 // next rebuild keeps their history): a sphere held by static and rolling friction on a
-// tilted floor stays where it would without the addition (to 1e-3 of its 12 um spring: the
-// extra rebuild re-grids the particles). Run 2 drops the list instead, as adding used to:
+// tilted floor stays where it would without the addition (to 1e-6 of its 12 um spring: the
+// extra rebuild stores the spring as float; measured 2e-14 m). Run 2 drops the list instead, as adding used to:
 // the lost spring lets the sphere slip by about its length, which the bound must catch.
 TEST(Factory, AddingAParticleKeepsTheContactHistoryOfTheOthers) {
   auto run = [](int add) {
@@ -218,8 +218,8 @@ TEST(Factory, AddingAParticleKeepsTheContactHistoryOfTheOthers) {
               c.x(), a.z(), b.z());
   const double spring = std::abs(a.z());
   EXPECT_GT(spring, 1e-6);  // the spring is loaded
-  EXPECT_NEAR(a.x(), b.x(), 1e-3 * spring);
-  EXPECT_NEAR(a.z(), b.z(), 1e-3 * spring);
+  EXPECT_NEAR(a.x(), b.x(), 1e-6 * spring);
+  EXPECT_NEAR(a.z(), b.z(), 1e-6 * spring);
   EXPECT_GT(std::abs(c.x() - a.x()), 0.5 * spring);
 }
 
