@@ -4,8 +4,10 @@
 # summary.json: signals."nose.soil_fz".max is the peak force on the nose (max_at_s when);
 # log.csv is the force-displacement curve (nose.angle: the nose's travel in m; nose.soil_fz).
 # Measured mean peak 2.75 N (30 samples); the original study's code gave 2.80 N. tilth:
-# 3.05 N at 30x the SPEC rate, 3.17 N at 100x (docs/bonds.md, "The M3 bending test"); the
-# full rate (3.2 s simulated, 6.4e6 steps) takes about 2 h on one core.
+# 3.03 N at 10x the SPEC rate, 3.05 N at 30x, 3.17 N at 100x (docs/bonds.md, "The M3
+# bending test"). For studies run the nose at 30x (9000 mm/min, ~9 min on one core): its
+# peak is within 0.7 % of 10x; 100x is 4.6 % off. The full rate (3.2 s simulated, 6.4e6
+# steps, about 2 h on one core) is the reference and has not been run yet.
 #   tilth check scenes/m3_straw_bending.yaml                      (cost of the full-rate run)
 #   tilth run scenes/m3_straw_bending.yaml --set nose_speed=9000mm/min --threads 1   (30x)
 tilth: 1
