@@ -194,8 +194,9 @@ TEST(Factory, CrankAngleWindowsOpenAndCloseTheValvesAtTheRightAngles) {
 // A particle added far away must not reset the tangential springs of the others (the
 // next rebuild keeps their history): a sphere held by static and rolling friction on a
 // tilted floor stays where it would without the addition (to 1e-6 of its 12 um spring: the
-// extra rebuild stores the spring as float; measured 2e-14 m). Run 2 drops the list instead, as adding used to:
-// the lost spring lets the sphere slip by about its length, which the bound must catch.
+// extra rebuild stores the spring as float; measured 2e-14 m). Run 2 drops the list instead, as
+// adding used to: the lost spring lets the sphere slip by about its length, which the bound must
+// catch.
 TEST(Factory, AddingAParticleKeepsTheContactHistoryOfTheOthers) {
   auto run = [](int add) {
     ModelSpec spec = source_spec(1e-5);

@@ -26,29 +26,6 @@ TriMesh cylinder_y(double x, double z, double r, double width, int segments) {
   return m;
 }
 
-void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& stl) {
-  const MassProps& mp = l.mp;
-  const Mat3& j = mp.inertia;
-  o << "  <link name=\"" << l.name << "\">\n"
-    << "    <inertial>\n"
-    << "      <origin xyz=\"" << num(mp.com.x()) << " " << num(mp.com.y()) << " " << num(mp.com.z())
-    << "\" rpy=\"0 0 0\"/>\n"
-    << "      <mass value=\"" << num(mp.mass) << "\"/>\n"
-    << "      <inertia ixx=\"" << num(j(0, 0)) << "\" ixy=\"" << num(j(0, 1)) << "\" ixz=\""
-    << num(j(0, 2)) << "\" iyy=\"" << num(j(1, 1)) << "\" iyz=\"" << num(j(1, 2)) << "\" izz=\""
-    << num(j(2, 2)) << "\"/>\n"
-    << "    </inertial>\n";
-  for (const char* tag : {"visual", "collision"})
-    o << "    <" << tag << ">\n"
-      << "      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
-      << "      <geometry>\n"
-      << "        <mesh filename=\"../../" << kMeshDir << stl
-      << "\" scale=\"0.001 0.001 0.001\"/>\n"
-      << "      </geometry>\n"
-      << "    </" << tag << ">\n";
-  o << "  </link>\n";
-}
-
 void fixed_xml(std::ostringstream& o, const std::string& name, const std::string& child) {
   o << "  <joint name=\"" << name << "\" type=\"fixed\">\n"
     << "    <parent link=\"base\"/>\n"
@@ -109,10 +86,10 @@ std::map<std::string, std::string> generate_bending_rig() {
        "     Meshes in millimetres (scale 0.001), steel 7861 kg/m^3, inertials from the\n"
        "     meshes (docs/models/rigs.md). -->\n"
        "<robot name=\"three_point_bending\">\n";
-  link_xml(o, r.base, "bending_base.stl");
-  link_xml(o, r.support_left, "bending_support_left.stl");
-  link_xml(o, r.support_right, "bending_support_right.stl");
-  link_xml(o, r.nose, "bending_nose.stl");
+  link_xml(o, r.base, "../../" + kMeshDir + "bending_base.stl");
+  link_xml(o, r.support_left, "../../" + kMeshDir + "bending_support_left.stl");
+  link_xml(o, r.support_right, "../../" + kMeshDir + "bending_support_right.stl");
+  link_xml(o, r.nose, "../../" + kMeshDir + "bending_nose.stl");
   fixed_xml(o, "support_left_mount", "support_left");
   fixed_xml(o, "support_right_mount", "support_right");
   // Why effort and velocity: urdfdom requires them; tilth reads only lower and upper.

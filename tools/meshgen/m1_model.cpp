@@ -61,6 +61,29 @@ std::string num(double v) {
   return buf;
 }
 
+void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& mesh_path) {
+  const MassProps& mp = l.mp;
+  const Mat3& j = mp.inertia;
+  o << "  <link name=\"" << l.name << "\">\n"
+    << "    <inertial>\n"
+    << "      <origin xyz=\"" << num(mp.com.x()) << " " << num(mp.com.y()) << " " << num(mp.com.z())
+    << "\" rpy=\"0 0 0\"/>\n"
+    << "      <mass value=\"" << num(mp.mass) << "\"/>\n"
+    << "      <inertia ixx=\"" << num(j(0, 0)) << "\" ixy=\"" << num(j(0, 1)) << "\" ixz=\""
+    << num(j(0, 2)) << "\" iyy=\"" << num(j(1, 1)) << "\" iyz=\"" << num(j(1, 2)) << "\" izz=\""
+    << num(j(2, 2)) << "\"/>\n"
+    << "    </inertial>\n";
+  for (const char* tag : {"visual", "collision"}) {
+    o << "    <" << tag << ">\n"
+      << "      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
+      << "      <geometry>\n"
+      << "        <mesh filename=\"" << mesh_path << "\" scale=\"0.001 0.001 0.001\"/>\n"
+      << "      </geometry>\n"
+      << "    </" << tag << ">\n";
+  }
+  o << "  </link>\n";
+}
+
 M1Unit build_unit(double psi, const M1Parts& parts) {
   M1Unit u;
   u.fb.psi = psi;
@@ -94,29 +117,8 @@ M1Unit build_unit(double psi, const M1Parts& parts) {
 
 namespace {
 
-void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& mesh_file) {
-  const MassProps& mp = l.mp;
-  const Mat3& j = mp.inertia;
-  o << "  <link name=\"" << l.name << "\">\n"
-    << "    <inertial>\n"
-    << "      <origin xyz=\"" << num(mp.com.x()) << " " << num(mp.com.y()) << " " << num(mp.com.z())
-    << "\" rpy=\"0 0 0\"/>\n"
-    << "      <mass value=\"" << num(mp.mass) << "\"/>\n"
-    << "      <inertia ixx=\"" << num(j(0, 0)) << "\" ixy=\"" << num(j(0, 1)) << "\" ixz=\""
-    << num(j(0, 2)) << "\" iyy=\"" << num(j(1, 1)) << "\" iyz=\"" << num(j(1, 2)) << "\" izz=\""
-    << num(j(2, 2)) << "\"/>\n"
-    << "    </inertial>\n";
-  for (const char* tag : {"visual", "collision"}) {
-    o << "    <" << tag << ">\n"
-      << "      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
-      << "      <geometry>\n"
-      << "        <mesh filename=\"../../meshes/m1_tossing/" << mesh_file
-      << "\" scale=\"0.001 0.001 0.001\"/>\n"
-      << "      </geometry>\n"
-      << "    </" << tag << ">\n";
-  }
-  o << "  </link>\n";
-}
+// The M1 meshes, from the URDF's folder (models/m1_tossing).
+const std::string kM1MeshPath = "../../meshes/m1_tossing/";
 
 // A joint whose child frame is rotated by in-plane angle phi (about -y) from the parent:
 // URDF pitch (about +y) is -phi.
@@ -155,10 +157,10 @@ std::string urdf_text(const M1Unit& unit, const std::string& robot_name,
     << ", 0, " << num(p0.e.z) << ").\n"
     << "     Meshes are in millimetres (scale 0.001), steel 7861 kg/m^3. -->\n"
     << "<robot name=\"" << robot_name << "\">\n";
-  link_xml(o, unit.frame, frame_mesh_file);
-  link_xml(o, unit.crank, "crank.stl");
-  link_xml(o, unit.coupler, "coupler.stl");
-  link_xml(o, unit.rocker, "rocker.stl");
+  link_xml(o, unit.frame, kM1MeshPath + frame_mesh_file);
+  link_xml(o, unit.crank, kM1MeshPath + "crank.stl");
+  link_xml(o, unit.coupler, kM1MeshPath + "coupler.stl");
+  link_xml(o, unit.rocker, kM1MeshPath + "rocker.stl");
   joint_xml(o, "crank", "frame", "crank", 0.0, 0.0, phi_ad);
   joint_xml(o, "coupler_pin", "crank", "coupler", fb.a, 0.0, p0.coupler - p0.crank);
   joint_xml(o, "rocker", "frame", "rocker", p0.d.x, p0.d.z, p0.rocker);

@@ -102,30 +102,6 @@ Rigs build_rigs(const RigSizes& s) {
 
 namespace {
 
-void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& stl) {
-  const MassProps& mp = l.mp;
-  const Mat3& j = mp.inertia;
-  o << "  <link name=\"" << l.name << "\">\n"
-    << "    <inertial>\n"
-    << "      <origin xyz=\"" << num(mp.com.x()) << " " << num(mp.com.y()) << " " << num(mp.com.z())
-    << "\" rpy=\"0 0 0\"/>\n"
-    << "      <mass value=\"" << num(mp.mass) << "\"/>\n"
-    << "      <inertia ixx=\"" << num(j(0, 0)) << "\" ixy=\"" << num(j(0, 1)) << "\" ixz=\""
-    << num(j(0, 2)) << "\" iyy=\"" << num(j(1, 1)) << "\" iyz=\"" << num(j(1, 2)) << "\" izz=\""
-    << num(j(2, 2)) << "\"/>\n"
-    << "    </inertial>\n";
-  for (const char* tag : {"visual", "collision"}) {
-    o << "    <" << tag << ">\n"
-      << "      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
-      << "      <geometry>\n"
-      << "        <mesh filename=\"../../" << kMeshDir << stl
-      << "\" scale=\"0.001 0.001 0.001\"/>\n"
-      << "      </geometry>\n"
-      << "    </" << tag << ">\n";
-  }
-  o << "  </link>\n";
-}
-
 // A joint with world-aligned child frame (rpy 0) at (x, 0, z) m in the parent; axis +y
 // unless fixed; limits (rad) only for revolute joints.
 void joint_xml(std::ostringstream& o, const std::string& name, const std::string& type,
@@ -165,8 +141,8 @@ std::string tine_urdf(const Rigs& r, const LinkPart& tine, const std::string& na
               num(r.s.tine_thick / 2) + " mm, y = +/-" + num(width / 2) +
               " mm. Couple link 'tine' to the bed.")
     << "<robot name=\"" << name << "\">\n";
-  link_xml(o, r.tine_frame, "tine_frame.stl");
-  link_xml(o, tine, stl);
+  link_xml(o, r.tine_frame, "../../" + kMeshDir + "tine_frame.stl");
+  link_xml(o, tine, "../../" + kMeshDir + stl);
   joint_xml(o, "tine_mount", "fixed", "frame", "tine", 0.0, 0.0);
   o << "</robot>\n";
   return o.str();
@@ -193,9 +169,9 @@ std::string press_urdf(const Rigs& r) {
            "     Zero pose: roller bottom at z = " +
            num(bottom) + " m in 'frame' (below its origin). Couple link 'roller' to the bed.")
     << "<robot name=\"press_roller\">\n";
-  link_xml(o, r.press_frame, "press_frame.stl");
-  link_xml(o, r.arm, "press_arm.stl");
-  link_xml(o, r.roller, "press_roller.stl");
+  link_xml(o, r.press_frame, "../../" + kMeshDir + "press_frame.stl");
+  link_xml(o, r.arm, "../../" + kMeshDir + "press_arm.stl");
+  link_xml(o, r.roller, "../../" + kMeshDir + "press_roller.stl");
   joint_xml(o, "arm_pivot", "revolute", "frame", "arm", 0.0, 0.0, s.arm_lower_deg * kRad,
             s.arm_upper_deg * kRad);
   joint_xml(o, "roller", "continuous", "arm", "roller", r.roller_x, r.roller_z);
@@ -210,7 +186,7 @@ std::string block_urdf(const Rigs& r) {
               " mm (x, y, z), one link 'block' (root), centred in x and y,\n"
               "     bottom face at z = 0 of the link origin. Couple link 'block' to the bed.")
     << "<robot name=\"block\">\n";
-  link_xml(o, r.block, "block.stl");
+  link_xml(o, r.block, "../../" + kMeshDir + "block.stl");
   o << "</robot>\n";
   return o.str();
 }
@@ -226,8 +202,8 @@ std::string wheel_urdf(const Rigs& r) {
               "     positive speed, v = omega R. Wheel bottom at z = -" +
               num(s.wheel_r * 1e-3) + " m. Couple link 'wheel' to the bed.")
     << "<robot name=\"wheel\">\n";
-  link_xml(o, r.axle, "wheel_axle.stl");
-  link_xml(o, r.wheel, "wheel.stl");
+  link_xml(o, r.axle, "../../" + kMeshDir + "wheel_axle.stl");
+  link_xml(o, r.wheel, "../../" + kMeshDir + "wheel.stl");
   joint_xml(o, "wheel", "continuous", "axle", "wheel", 0.0, 0.0);
   o << "</robot>\n";
   return o.str();
