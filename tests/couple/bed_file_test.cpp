@@ -19,16 +19,11 @@ std::string bed_scene(const std::string& dt, const std::string& bed_extra) {
 time: {{end: 0.01 s}}
 bed:
   dt: {dt}
-  materials:
-    soil: {{density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}}
-    steel: {{density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}}
-  pairs:
-    soil-soil: {{restitution: 0.37, friction: 0.44, rolling_friction: 0.12}}
-    soil-steel: {{restitution: 0.25, friction: 0.81, rolling_friction: 0.22}}
-  bin: {{size: [0.02 m, 0.02 m, 0.02 m], material: steel}}
+{m1}  bin: {{size: [0.02 m, 0.02 m, 0.02 m], material: steel}}
 {extra}
 )",
-                     fmt::arg("dt", dt), fmt::arg("extra", bed_extra));
+                     fmt::arg("m1", testing::kM1SoilAndSteel), fmt::arg("dt", dt),
+                     fmt::arg("extra", bed_extra));
 }
 
 // 1 mm soil spheres have a Rayleigh time of 0.16 ms (SPEC M1 soil): 0.25 ms, fine for the

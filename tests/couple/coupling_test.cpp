@@ -22,20 +22,14 @@ std::string scene(const std::string& rig, const std::string& machine_extra,
 {extra}
 bed:
   dt: 2.5e-4 s
-  materials:
-    soil: {{density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}}
-    steel: {{density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}}
-  pairs:
-    soil-soil: {{restitution: 0.37, friction: 0.44, rolling_friction: 0.12}}
-    soil-steel: {{restitution: 0.25, friction: 0.81, rolling_friction: 0.22}}
-  bin: {{size: [0.4 m, 0.4 m, 0.3 m], material: steel}}
+{m1}  bin: {{size: [0.4 m, 0.4 m, 0.3 m], material: steel}}
   fill: {{material: soil, radius: 10 mm, height: 0.15 m, settle: {{max_time: 0.6 s}}}}
 machine:
   urdf: {urdf}
 {machine}
 output: {{log_every: 5 ms}}
 )",
-                     fmt::arg("extra", extra),
+                     fmt::arg("m1", testing::kM1SoilAndSteel), fmt::arg("extra", extra),
                      fmt::arg("urdf", testing::source_dir() + "/models/rigs/" + rig),
                      fmt::arg("machine", machine_extra));
 }

@@ -23,13 +23,7 @@ std::string tine_scene() {
 time: {{end: 1.0 s, coupling: 1}}
 bed:
   dt: 2.5e-4 s
-  materials:
-    soil: {{density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}}
-    steel: {{density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}}
-  pairs:
-    soil-soil: {{restitution: 0.37, friction: 0.44, rolling_friction: 0.12}}
-    soil-steel: {{restitution: 0.25, friction: 0.81, rolling_friction: 0.22}}
-  bin: {{size: [1.2 m, 0.4 m, 0.3 m], material: steel}}
+{m1}  bin: {{size: [1.2 m, 0.4 m, 0.3 m], material: steel}}
   fill: {{material: soil, radius: 10 mm, height: 0.2 m, settle: {{max_time: 0.6 s}}}}
 machine:
   urdf: {urdf}
@@ -38,6 +32,7 @@ machine:
   hitch: {{speed: 1 m/s, vertical: held}}
 output: {{log_every: 5 ms}}
 )",
+                     fmt::arg("m1", testing::kM1SoilAndSteel),
                      fmt::arg("urdf", testing::source_dir() + "/models/rigs/tine.urdf"));
 }
 

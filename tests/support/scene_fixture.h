@@ -21,6 +21,10 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// SPEC M1 soil and steel with their pairs: the materials: and pairs: keys of a bed section
+// (two-space indent, ends with a newline), shared by the tests' inline scenes.
+extern const std::string kM1SoilAndSteel;
+
 // The repository root (for models/, meshes/, scenes/).
 std::string source_dir();
 
