@@ -11,14 +11,6 @@ namespace {
 
 const std::string kMeshDir = "meshes/rigs/";
 
-LinkPart part(const std::string& name, TriMesh mesh) {
-  LinkPart p;
-  p.name = name;
-  p.mp = mass_properties(mesh, kSteelDensity, 0.001);
-  p.mesh = std::move(mesh);
-  return p;
-}
-
 // A cylinder along y (|y| <= width / 2) with its axis at (x, z), mm.
 TriMesh cylinder_y(double x, double z, double r, double width, int segments) {
   TriMesh m;
@@ -45,12 +37,12 @@ BendingRig build_bending_rig(const BendingRigSizes& s) {
               oriented_rect({0.0, -2.0 * s.support_r - 0.5 * s.base_thick}, {1, 0}, s.base_x / 2,
                             s.base_thick / 2),
               -s.width / 2, s.width / 2);
-  r.base = part("base", std::move(base));
-  r.support_left =
-      part("support_left", cylinder_y(-s.span / 2, -s.support_r, s.support_r, s.width, s.segments));
-  r.support_right =
-      part("support_right", cylinder_y(s.span / 2, -s.support_r, s.support_r, s.width, s.segments));
-  r.nose = part("nose", cylinder_y(0.0, s.nose_r, s.nose_r, s.width, s.segments));
+  r.base = steel_part("base", std::move(base));
+  r.support_left = steel_part(
+      "support_left", cylinder_y(-s.span / 2, -s.support_r, s.support_r, s.width, s.segments));
+  r.support_right = steel_part(
+      "support_right", cylinder_y(s.span / 2, -s.support_r, s.support_r, s.width, s.segments));
+  r.nose = steel_part("nose", cylinder_y(0.0, s.nose_r, s.nose_r, s.width, s.segments));
   return r;
 }
 

@@ -13,14 +13,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
 
-LinkPart finish(const std::string& name, TriMesh mesh) {
-  LinkPart p;
-  p.name = name;
-  p.mp = mass_properties(mesh, kSteelDensity, 0.001);
-  p.mesh = std::move(mesh);
-  return p;
-}
-
 // Frame: square tube along A->D (walls as four plates), a crossbar along y above A,
 // bearing housings at A and D and the stub axle at D. World-aligned link frame at A.
 TriMesh frame_mesh(const FourBar& fb, const M1Parts& p) {
@@ -59,6 +51,14 @@ std::string num(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.12g", v);
   return buf;
+}
+
+LinkPart steel_part(const std::string& name, TriMesh mesh) {
+  LinkPart p;
+  p.name = name;
+  p.mp = mass_properties(mesh, kSteelDensity, 0.001);
+  p.mesh = std::move(mesh);
+  return p;
 }
 
 void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& mesh_path) {
@@ -106,10 +106,10 @@ M1Unit build_unit(double psi, const M1Parts& parts) {
   TriMesh rocker;
   add_prism_y(rocker, stadium({0, 0}, {c, 0}, p.rocker_r, half, false), -1.5 * t - 5, -t / 2 - 5);
   add_prism_y(rocker, regular_polygon({0, 0}, p.rocker_hub_r, p.segments), -55.0, -1.5 * t - 5);
-  u.frame = finish("frame", frame_mesh(u.fb, p));
-  u.crank = finish("crank", std::move(crank));
-  u.coupler = finish("coupler", std::move(coupler));
-  u.rocker = finish("rocker", std::move(rocker));
+  u.frame = steel_part("frame", frame_mesh(u.fb, p));
+  u.crank = steel_part("crank", std::move(crank));
+  u.coupler = steel_part("coupler", std::move(coupler));
+  u.rocker = steel_part("rocker", std::move(rocker));
   // Why these: SPEC M1 working depth 150 mm, travel 0.83 m/s, shovels at 180 r/min.
   u.cycle = analyse_cycle(u.fb, 0.150, 7200, 0.83, 180.0 * 2 * kPi / 60);
   return u;

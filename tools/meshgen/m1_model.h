@@ -62,6 +62,9 @@ std::string report_text(const M1Unit& unit, const std::string& title);
 // Formatting used for every number written into a URDF (12 significant digits).
 std::string num(double v);
 
+// A generated part of steel: mesh in mm, mass properties in SI from its volume.
+LinkPart steel_part(const std::string& name, TriMesh mesh);
+
 // A URDF <link> of a generated part: inertial from its mass properties, visual and
 // collision from the STL at mesh_path (relative to the URDF's folder, mm, scale 0.001).
 void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& mesh_path);

@@ -19,14 +19,6 @@ constexpr double kRad = kPi / 180.0;
 const std::string kMeshDir = "meshes/rigs/";
 const std::string kUrdfDir = "models/rigs/";
 
-LinkPart finish(const std::string& name, TriMesh mesh) {
-  LinkPart p;
-  p.name = name;
-  p.mp = mass_properties(mesh, kSteelDensity, 0.001);
-  p.mesh = std::move(mesh);
-  return p;
-}
-
 // Axis-aligned box [x0, x1] x [y0, y1] x [z0, z1] (mm) as one closed shell.
 void add_box(TriMesh& m, double x0, double x1, double y0, double y1, double z0, double z1) {
   add_prism_y(
@@ -44,11 +36,11 @@ Rigs build_rigs(const RigSizes& s) {
   TriMesh bar;
   add_box(bar, -s.toolbar / 2, s.toolbar / 2, -s.toolbar_len / 2, s.toolbar_len / 2, s.tine_height,
           s.tine_height + s.toolbar);
-  r.tine_frame = finish("frame", std::move(bar));
+  r.tine_frame = steel_part("frame", std::move(bar));
   auto tine = [&](double width) {
     TriMesh m;
     add_box(m, -s.tine_thick / 2, s.tine_thick / 2, -width / 2, width / 2, 0.0, s.tine_height);
-    return finish("tine", std::move(m));
+    return steel_part("tine", std::move(m));
   };
   r.tine = tine(s.tine_width);
   r.tine_50mm = tine(50.0);
@@ -63,7 +55,7 @@ Rigs build_rigs(const RigSizes& s) {
     const double ya = side * s.lug_y, yb = side * (s.lug_y + s.lug_t);
     add_box(pf, -hb, hb, std::min(ya, yb), std::max(ya, yb), -hb, s.press_bar_z - hb);
   }
-  r.press_frame = finish("frame", std::move(pf));
+  r.press_frame = steel_part("frame", std::move(pf));
   const double a = s.arm_angle_deg * kRad;
   const Pt2 rc{-s.arm_length * std::cos(a), -s.arm_length * std::sin(a)};  // mm, axis R
   r.roller_x = rc.x * 1e-3;
@@ -74,29 +66,29 @@ Rigs build_rigs(const RigSizes& s) {
   add_prism_y(arm, plate, -yo, -yi);
   add_prism_y(arm, regular_polygon({0, 0}, s.pivot_tube_r, 2 * s.small_segments), -yi, yi);
   add_prism_y(arm, plate, yi, yo);
-  r.arm = finish("arm", std::move(arm));
+  r.arm = steel_part("arm", std::move(arm));
   TriMesh roller;
   const double rl = s.roller_len / 2, w = s.roller_wall;
   add_prism_y(roller, regular_polygon({0, 0}, s.roller_r, s.roller_segments), -rl, rl);
   add_cavity_prism_y(roller, regular_polygon({0, 0}, s.roller_r - w, s.roller_segments), -rl + w,
                      rl - w);
-  r.roller = finish("roller", std::move(roller));
+  r.roller = steel_part("roller", std::move(roller));
 
   // Block: bottom face at z = 0, centred in x and y.
   TriMesh blk;
   add_box(blk, -s.block_x / 2, s.block_x / 2, -s.block_y / 2, s.block_y / 2, 0.0, s.block_z);
-  r.block = finish("block", std::move(blk));
+  r.block = steel_part("block", std::move(blk));
 
   // Wheel rig: two square axle stubs either side of the wheel (root), the wheel about y.
   TriMesh ax;
   const double ha = s.axle_side / 2;
   add_box(ax, -ha, ha, -s.axle_y1, -s.axle_y0, -ha, ha);
   add_box(ax, -ha, ha, s.axle_y0, s.axle_y1, -ha, ha);
-  r.axle = finish("axle", std::move(ax));
+  r.axle = steel_part("axle", std::move(ax));
   TriMesh wh;
   add_prism_y(wh, regular_polygon({0, 0}, s.wheel_r, s.wheel_segments), -s.wheel_width / 2,
               s.wheel_width / 2);
-  r.wheel = finish("wheel", std::move(wh));
+  r.wheel = steel_part("wheel", std::move(wh));
   return r;
 }
 
