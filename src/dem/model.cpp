@@ -98,7 +98,8 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
   max_speed_ = spec_.max_speed;
   if (!(max_speed_ > 0.0)) {
     const double h = d.hi.z() - d.lo.z();
-    max_speed_ = 10.0 * std::sqrt(2.0 * spec_.gravity.norm() * h) + 10.0;
+    max_speed_ =
+        std::max(10.0 * std::sqrt(2.0 * spec_.gravity.norm() * h) + 10.0, 3.0 * spec_.source_speed);
   }
   if (!(spec_.max_overlap_fraction > 0.0)) bad("dem: max_overlap_fraction must be > 0");
   if (spec_.skin < 0.0) bad("dem: skin must be >= 0");

@@ -96,6 +96,8 @@ struct ModelSpec {
   // Blow-up bounds (step.h): overlap / (R_i + R_j) and speed above which the run stops.
   double max_overlap_fraction = 0.25;  // -, of the sum of radii
   double max_speed = 0.0;              // m/s; 0 picks 10 sqrt(2 |g| H) + 10 m/s, H = domain height
+  // m/s, fastest particle a source makes: the automatic bound is at least three times it.
+  double source_speed = 0.0;
   double dt_safety = 1.0;            // -, dt above dt_safety * stable limit is refused (timestep.h)
   std::optional<LiquidSpec> liquid;  // absent: no particle carries liquid
 };

@@ -202,12 +202,8 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
     bm.fill_count = tube_fill(bm).count();
   }
   bm.kinds.insert(bm.kinds.end(), source_kinds.begin(), source_kinds.end());
-  if (fastest > 0.0) {
-    // The blow-up bound (dem::Model: 10 sqrt(2 g H) + 10 m/s) must leave room for what the
-    // sources throw in: at least three times their fastest particle.
-    const double h = ms.domain.hi.z() - ms.domain.lo.z();
-    ms.max_speed = std::max(10.0 * std::sqrt(2.0 * gravity.norm() * h) + 10.0, 3.0 * fastest);
-  }
+  // The blow-up speed bound must leave room for what the sources throw in (dem::Model).
+  ms.source_speed = fastest;
   // dt: given, or a fraction of the Rayleigh time of the softest smallest particle.
   ms.dt = b.dt.value_or(1.0);
   {
