@@ -32,6 +32,7 @@ class LinkWalls {
   std::size_t overlapping(std::size_t i, const dem::State& bed);
 
   dem::MeshWalls& walls() { return walls_; }
+  const dem::MeshWalls& walls() const { return walls_; }
   // Force the particles put on wall `i` in the last DEM step (N, world).
   const Vec3& step_force(std::size_t i) const { return walls_.bodies[i].wrench.force; }
   std::size_t count() const { return links_.size(); }

@@ -1,9 +1,11 @@
-// A passive wheel towed over a bed: the soil alone turns it, and where nothing slides it
-// rolls with v = omega R_eff, R_eff between R - sinkage and R (issue 4).
+// A passive wheel towed over a layer of grains: the soil alone turns it, and where nothing
+// slides the rim moves with the grain surface it touches, within the creep the Mindlin
+// springs allow (issue 4). The grains roll under the rim, so omega R / v itself is not 1.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -21,12 +23,13 @@ using testing::TempDir;
 // the wheel): it would bulldoze, and "without slip" would mean nothing. One layer of stiff
 // grains (G = 1e8 Pa: Hertz overlap ~0.3 mm under ~150 N) on the steel floor cannot fail
 // plastically, so the sinkage is elastic and small against R. Grain-steel pair: the M1
-// soil-steel values.
+// soil-steel values. The log row comes every DEM step: the test samples every contact.
+constexpr double kDt = 3.2e-5;  // s
 std::string wheel_scene() {
   return fmt::format(R"(
 time: {{end: 3.0 s, coupling: 1}}
 bed:
-  dt: 3.2e-5 s
+  dt: {dt} s
   materials:
     grain: {{density: 2300 kg/m^3, shear_modulus: 1.0e8 Pa, poisson: 0.38}}
     steel: {{density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}}
@@ -40,8 +43,9 @@ machine:
   position: [0.1 m, 0.1 m, 0.5 m]
   contacts: {{wheel: {{material: steel}}}}
   hitch: {{speed: 0.2 m/s, vertical: float, down_force: 0 N}}
-output: {{log_every: 2 ms}}
+output: {{log_every: {dt} s}}
 )",
+                     fmt::arg("dt", kDt),
                      fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf"));
 }
 
@@ -56,23 +60,55 @@ Moduli effective(double g1, double nu1, double g2, double nu2) {
           1.0 / (2.0 * (2.0 - nu1) * (1.0 + nu1) / e1 + 2.0 * (2.0 - nu2) * (1.0 + nu2) / e2)};
 }
 
-// DISABLED: fails, measured omega R / v = 0.931 (slip +6.9 %) against a bound of 0.45 %.
-// Measured 2026-12-16 over the 16,431 rim-grain contacts logged in 0.75-3 s (velocities
-// along travel at the rim's contact point): the grain surface there moves forward at
-// 7.4 mm/s (3.7 % of v; grain centres at 3.7 mm/s, half of it: they roll on the floor,
-// a ball bearing), and the rim moves against the grain surface at 5.8 mm/s (2.9 % of v).
-// So about half of the 6.9 % is the bed's motion, which the bound ignores, and half is
-// relative motion at the contacts, ~100 times the creep the law allows at the traction a
-// free wheel needs (mu_r r / R = 0.011 of the load, far below mu = 0.81): unexplained.
-// Carrying the tangential springs across the rim's facets (tried) changed 6.9 % to 6.8 %.
-// Kept disabled, with the derivation in one place, until the contact slip is explained.
-TEST(Wheel, DISABLED_TowedWheelOnAGrainLayerRollsWithinTheSlipTheSinkageAndContactLawAllow) {
+// Rim-grain contacts summed over DEM steps, along travel (x), velocities at the contact
+// point as the contact law takes them (docs/physics.md): grain surface u = v_i + a_i w_i x n,
+// rim = the wall's velocity there, a_i = R_i - d/2.
+struct RimContacts {
+  double count = 0.0;
+  double slip = 0.0;     // m/s, sum of the tangential (rim - grain surface) along x
+  double surface = 0.0;  // m/s, sum of the grain surface's velocity along x
+  double d_max = 0.0;    // m, deepest overlap
+  void sample(const dem::MeshWall& wall, const dem::State& bed) {
+    Vec3 lo, hi;
+    wall.world_bounds(lo, hi);
+    for (std::size_t i = 0; i < bed.n; ++i) {
+      const Vec3 c(bed.x[i], bed.y[i], bed.z[i]);
+      const double r = bed.radius[i];
+      if ((c.array() < lo.array() - r).any() || (c.array() > hi.array() + r).any()) continue;
+      const std::size_t nc = wall.contacts(c, r, 0.0, scratch, found);
+      ASSERT_LE(nc, found.size());
+      for (std::size_t k = 0; k < nc; ++k) {
+        const dem::MeshContact& mc = found[k];
+        if (!(mc.overlap > 0.0)) continue;
+        const Vec3 n = -mc.normal;  // from the grain into the rim
+        const double a = r - 0.5 * mc.overlap;
+        const Vec3 cp = c + a * n;
+        const Vec3 u = Vec3(bed.vx[i], bed.vy[i], bed.vz[i]) +
+                       a * Vec3(bed.wx[i], bed.wy[i], bed.wz[i]).cross(n);
+        Vec3 g = wall.velocity_at(cp) - u;
+        g -= g.dot(n) * n;
+        count += 1.0;
+        slip += g.x();
+        surface += u.x();
+        d_max = std::max(d_max, mc.overlap);
+      }
+    }
+  }
+  dem::MeshQueryScratch scratch;
+  std::vector<dem::MeshContact> found = std::vector<dem::MeshContact>(16);
+};
+
+// The rim against the grains it touches: the relation the contact law governs. Measured
+// (2026-12-16): omega R / v = 0.931, but the rim moves against the grain surface it touches
+// by only +4.8e-5 v (creep allowed 1.5e-4 v): the grains under it roll forward, their
+// surface at 6.73 % of v, and 1 - omega R / v - 0.0673 = 0.0014 is the contact geometry.
+// So the 6.9 % is the bed's motion, not slip (docs/physics-coupling.md).
+TEST(Wheel, TowedWheelRollsOnTheGrainsItTouchesWithinTheCreepTheContactLawAllows) {
   TempDir dir;
   std::string path = dir.write("s.yaml", wheel_scene());
   model::Model probe = testing::compile_scene(path);
   couple::BedReport report;
   auto bed = couple::prepare_bed(*probe.bed, report);
-  const double surface = couple::surface_height(*bed);
   double top = 0.0;
   for (std::size_t i = 0; i < bed->n; ++i) top = std::max(top, bed->z[i] + bed->radius[i]);
   const double R = 0.2, v = 0.2;  // vertex radius of the 96-gon (docs/models/rigs.md)
@@ -84,40 +120,58 @@ TEST(Wheel, DISABLED_TowedWheelOnAGrainLayerRollsWithinTheSlipTheSinkageAndConta
   m.qdot0[static_cast<std::size_t>(joint)] = 0.8 * v / R;
   const std::size_t n0 = bed->n;
   couple::Simulation sim(m, "", std::move(bed));
-  sim.advance(0.75);  // landed and spun up, 0.15 m in
+  ASSERT_EQ(sim.walls()->count(), 1u);
+  const double t0 = 0.75, t1 = 3.0;  // s: landed and spun up, 0.15 m in; 0.1 m before the far wall
+  sim.advance(t0);
   const double th0 = sim.machine().joint_position(joint);
   const double x0 = sim.machine().hitch_position();
-  double z_max = 0.0;
+  const double w0 = sim.machine().joint_velocity(joint);
+  RimContacts rim;
   sim.on_row = [&](const std::vector<double>&) {
-    // Sinkage: the wheel's lowest point below the bed's surface (as output.rollers).
-    z_max = std::max(z_max, surface - (sim.machine().hitch_height() - R));
+    rim.sample(sim.walls()->walls().bodies[0].wall, sim.bed());
   };
-  sim.advance(3.0);  // 0.6 m in, 0.1 m before the far wall
+  sim.advance(t1);
   const double ratio =
       R * (sim.machine().joint_position(joint) - th0) / (sim.machine().hitch_position() - x0);
-  // Kinematics: while the grains stand still and nothing slides, the wheel turns about its
-  // support point P, a point of the rim below the surface, so the axle's height above P
-  // (the rolling radius v / omega) lies between R - z and R (the facets included):
-  // omega R / v in [1, R / (R - z)].
-  const double kinematic = z_max / (R - z_max);
-  // Contact law: sticking Mindlin springs still let the rim creep by s_t = F_t / S_t over
-  // a contact that lasts L = 2 sqrt(2 R d) of travel. A free wheel needs only the traction
-  // that balances its rolling couples, F_t / F_n = mu_r r / R; with
-  // F_n / S_t = (4/3 E* sqrt(r d^3)) / (8 G* sqrt(r d)) = E* d / (6 G*) and d <= z:
-  // creep <= (mu_r r / R) E* d / (6 G* L).
+  ASSERT_GT(rim.count, 0.0);
+  const double slip = rim.slip / rim.count / v;        // rim against the grain surface
+  const double surface = rim.surface / rim.count / v;  // grain surface against the ground
+  // Contact law: a sticking Mindlin spring lets the rim creep by s = F_t / S_t during a
+  // contact that lasts L = 2 sqrt(2 R d) of travel, and sheds it as F_n -> 0 when the
+  // contact opens (the Coulomb cap mu F_n / S_t -> 0). A free wheel (frictionless joint)
+  // needs only the traction that balances its rolling couples, at most mu_r r F_n each,
+  // and changes its spin: F_t / F_n <= mu_r r / R + I |dw| / (T R W) = tau. With
+  // F_n / S_t = (4/3 E* sqrt(r d^3)) / (8 G* sqrt(r d)) = E* d / (6 G*):
+  // creep <= tau E* d / (6 G* L) = tau E* / (12 G*) sqrt(d / (2 R)), largest at d_max.
+  auto link = [&](const char* name) -> const model::Link& {
+    return m.machine.links[static_cast<std::size_t>(m.machine.find_link(name))];
+  };
+  const double weight = (link("wheel").mass + link("axle").mass) * 9.81;
+  const double spin =
+      link("wheel").inertia(1, 1) * std::fabs(sim.machine().joint_velocity(joint) - w0) / (t1 - t0);
   const Moduli mo = effective(1.0e8, 0.38, 7.9e10, 0.30);
-  const double r = 0.01, mu_r = 0.22;
-  const double creep =
-      mu_r * r / R * mo.e_star * z_max / (6.0 * mo.g_star * 2.0 * std::sqrt(2.0 * R * z_max));
-  const double slip = 1.0 - ratio;
+  const double r = 0.01, mu_r = 0.22, d = rim.d_max;
+  const double tau = mu_r * r / R + spin / (R * weight);
+  const double creep = tau * mo.e_star / (12.0 * mo.g_star) * std::sqrt(d / (2.0 * R));
   fmt::print(
-      "wheel: omega R / v = {:.5f} (slip {:+.3e}); largest sinkage {:.3f} mm; allowed slip "
-      "-{:.3e} .. +{:.3e} (kinematic {:.3e}, creep {:.1e}); particles {} -> {}, removed {}\n",
-      ratio, slip, z_max * 1e3, kinematic + creep, creep, kinematic, creep, n0, sim.bed().n,
-      sim.bed().removed);
+      "wheel: omega R / v = {:.5f}; over {:.0f} rim-grain contact samples: rim against grain "
+      "surface {:+.3e} v (creep allowed {:.3e} v), grain surface against ground {:+.4f} v, "
+      "deepest overlap {:.3f} mm, traction bound {:.4f} F_n; particles {} -> {}, removed {}\n",
+      ratio, rim.count, slip, creep, surface, d * 1e3, tau, n0, sim.bed().n, sim.bed().removed);
   EXPECT_GT(ratio, 0.0) << "rolling forward is a positive joint speed";
-  EXPECT_GE(slip, -(kinematic + creep));
-  EXPECT_LE(slip, creep);
+  // Why |slip|: the traction at a contact changes sign as the grains' spins do; the bound
+  // is on its size.
+  EXPECT_LE(std::fabs(slip), creep);
+  // The account: at a contact the rim moves at v - omega h along x (h: the contact point's
+  // depth below the axle) and the grain surface at that less the slip and the x part of
+  // the normal approach, g_n sin(theta) ~ v sin^2(theta), theta the contact's angle from
+  // the bottom. So 1 - omega R / v = surface up to R / h - 1 (h >= R cos(pi / 96) - d, the
+  // facets' flats) and sin^2(theta) <= 2 d / R: the global slip is the grains' motion.
+  const double h_min = R * std::cos(std::acos(-1.0) / 96.0) - d;
+  const double kinematic = R / h_min - 1.0 + 2.0 * d / R;
+  fmt::print("wheel: 1 - omega R / v - surface = {:+.4f} (allowed {:.4f})\n", 1.0 - ratio - surface,
+             kinematic + creep);
+  EXPECT_LE(std::fabs(1.0 - ratio - surface), kinematic + creep);
   EXPECT_EQ(sim.bed().removed, 0u);
   EXPECT_EQ(sim.bed().n, n0);
 }
