@@ -59,10 +59,31 @@ struct Reader {
   void get_array(std::vector<T>& v, std::size_t n) {
     need(n * sizeof(T));
     v.resize(n);
-    std::memcpy(v.data(), b.data() + pos, n * sizeof(T));
+    // Through void*: Eigen vectors are plain doubles but not formally trivially assignable.
+    std::memcpy(static_cast<void*>(v.data()), b.data() + pos, n * sizeof(T));
     pos += n * sizeof(T);
   }
 };
+
+// Every clump's members are present and tagged with it, and every member's clump exists.
+void check_clumps(State& s, const std::string& path) {
+  Clumps& c = s.clumps;
+  if (s.body.empty()) return;
+  c.map.refresh(s);
+  std::size_t members = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (c.id[k] >= c.next_id) throw InputError({path}, "bed file has a clump id beyond next_id");
+    for (std::uint32_t m = 0; m < c.members[k]; ++m) {
+      const std::uint32_t i = c.map[c.first[k] + m];
+      if (i == kNone || s.body[i] != c.id[k])
+        throw InputError({path}, fmt::format("bed file: clump {} misses member {}", c.id[k], m));
+    }
+    members += c.members[k];
+  }
+  std::size_t tagged = 0;
+  for (std::size_t i = 0; i < s.n; ++i) tagged += s.body[i] != kNone ? 1 : 0;
+  if (tagged != members) throw InputError({path}, "bed file has clump members without their clump");
+}
 
 }  // namespace
 
@@ -157,6 +178,7 @@ DensityCubes bulk_density_cubes(const State& s, const Box& region, double cube) 
 
 void set_particle_density(State& s, double density) {
   for (std::size_t i = 0; i < s.n; ++i) {
+    if (s.is_member(i)) continue;  // a clump's mass is its template's
     const double r = s.radius[i];
     s.mass[i] = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
     s.inertia[i] = 0.4 * s.mass[i] * r * r;
@@ -175,13 +197,29 @@ void save_bed(const State& s, const std::string& path) {
   for (const auto* v :
        {&s.radius, &s.mass, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
     put_array(b, *v, n);
-  // Version 2: the optional fields follow, flagged (bit 0: liquid and liquid_initial).
+  // Version 2: the optional fields follow, flagged (bit 0: liquid and liquid_initial;
+  // version 3, bit 1: clumps).
   const bool wet = s.liquid.size() == n && n > 0;
-  put(b, static_cast<std::uint32_t>(wet ? 1 : 0));
+  const bool clumped = s.body.size() == n && n > 0;
+  put(b, static_cast<std::uint32_t>((wet ? 1u : 0u) | (clumped ? 2u : 0u)));
   if (wet) {
     put_array(b, s.liquid, n);
     put_array(b, s.liquid_initial, n);
     put(b, s.removed_liquid);
+  }
+  if (clumped) {
+    const Clumps& c = s.clumps;
+    const std::size_t nc = c.size();
+    put_array(b, s.body, n);
+    put(b, static_cast<std::uint64_t>(nc));
+    put(b, c.next_id);
+    put_array(b, c.id, nc);
+    put_array(b, c.templ, nc);
+    put_array(b, c.first, nc);
+    put_array(b, c.members, nc);
+    put_array(b, c.mass, nc);
+    for (const auto* v : {&c.x, &c.v, &c.L, &c.inertia}) put_array(b, *v, nc);
+    put_array(b, c.q, nc);
   }
   // Written under a temporary name and renamed: a killed save never leaves half a bed.
   const std::string tmp = path + ".tmp";
@@ -211,7 +249,7 @@ State load_bed(const std::string& path) {
   in.read(reinterpret_cast<char*>(&size), sizeof(size));
   if (!in || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0)
     throw InputError({path}, "not a tilth bed file (bad magic)");
-  if (version != kBedFormatVersion && version != 1)
+  if (version > kBedFormatVersion || version < 1)
     throw InputError({path}, fmt::format("bed file format version {} is not supported "
                                          "(this build reads version {}); prepare the bed again",
                                          version, kBedFormatVersion));
@@ -233,11 +271,27 @@ State load_bed(const std::string& path) {
     r.get_array(*v, n);
   if (version >= 2) {
     const auto flags = r.get<std::uint32_t>();
-    if (flags & ~1u) throw InputError({path}, "bed file holds fields this build does not know");
+    if (flags & ~3u) throw InputError({path}, "bed file holds fields this build does not know");
     if (flags & 1u) {
       r.get_array(s.liquid, n);
       r.get_array(s.liquid_initial, n);
       s.removed_liquid = r.get<double>();
+    }
+    if (flags & 2u) {
+      Clumps& c = s.clumps;
+      r.get_array(s.body, n);
+      const auto nc = static_cast<std::size_t>(r.get<std::uint64_t>());
+      if (nc > n) throw InputError({path}, "bed file holds more clumps than particles");
+      c.next_id = r.get<std::uint32_t>();
+      r.get_array(c.id, nc);
+      r.get_array(c.templ, nc);
+      r.get_array(c.first, nc);
+      r.get_array(c.members, nc);
+      r.get_array(c.mass, nc);
+      for (auto* v : {&c.x, &c.v, &c.L, &c.inertia}) r.get_array(*v, nc);
+      r.get_array(c.q, nc);
+      c.f.assign(nc, Vec3::Zero());
+      c.t.assign(nc, Vec3::Zero());
     }
   }
   if (r.pos != b.size()) throw InputError({path}, "bed file has trailing data");
@@ -247,6 +301,7 @@ State load_bed(const std::string& path) {
   for (auto* v : {&s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz}) v->assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     if (s.id[i] >= s.next_id) throw InputError({path}, "bed file has an id beyond next_id");
+  check_clumps(s, path);
   return s;
 }
 

@@ -54,15 +54,16 @@ inline double adjusted_particle_density(double particle_density, double measured
                                         double target_bulk) {
   return particle_density * target_bulk / measured_bulk;
 }
-// Sets every particle's density (mass and inertia) to `density`.
+// Sets every free sphere's density (mass and inertia) to `density` (clumps keep theirs).
 void set_particle_density(State& state, double density);
 
 // Bed file: "TILTHBED", format version, particle count, per-particle arrays (id,
 // material, radius, mass, position, velocity, angular velocity), time, next id, and an
 // FNV-1a checksum. load_bed throws tilth::InputError on a wrong magic, version, size or
 // checksum; the contact history is not stored (a settled bed restarts with open springs).
-// Version 2 added the optional per-particle fields (liquid); version 1 files are still read.
-inline constexpr std::uint32_t kBedFormatVersion = 2;
+// Version 2 added the optional per-particle fields (liquid), version 3 the clumps (member
+// tags and rigid-body states; their templates come from the scene); older files are read.
+inline constexpr std::uint32_t kBedFormatVersion = 3;
 void save_bed(const State& state, const std::string& path);
 State load_bed(const std::string& path);
 

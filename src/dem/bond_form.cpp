@@ -119,7 +119,7 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
   bonds.load.resize(nb);
   bonds.intact.resize(nb, 1);
   // The indices of the new bonds are not known yet: map again at the next pass.
-  bonds.map_builds = ~std::uint64_t{0};
+  bonds.indices_valid = false;
   return found.size();
 }
 

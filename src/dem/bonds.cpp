@@ -42,31 +42,25 @@ std::size_t compact(Bonds& bonds, const std::vector<std::uint8_t>& keep) {
 // re-sorted or changed: a neighbour rebuild (nl.builds), a removal or insertion (n,
 // next_id) or another state. Bonds whose particle is gone are dropped (Bonds::lost).
 void map_indices(const State& s, Bonds& bonds) {
-  if (bonds.map_builds == s.nl.builds && bonds.map_n == s.n && bonds.map_next_id == s.next_id &&
-      bonds.map_ids == s.id.data()) {
+  if (!bonds.map.refresh(s) && bonds.indices_valid) {
 #ifndef NDEBUG
     for (std::size_t b = 0; b < bonds.size(); ++b)
       assert(s.id[bonds.ia[b]] == bonds.id_a[b] && s.id[bonds.ib[b]] == bonds.id_b[b]);
 #endif
     return;
   }
-  bonds.index_of_id.assign(s.next_id, kNone);
-  for (std::size_t i = 0; i < s.n; ++i) bonds.index_of_id[s.id[i]] = static_cast<std::uint32_t>(i);
   const std::size_t nb = bonds.size();
   bonds.ia.resize(nb);
   bonds.ib.resize(nb);
   bool gone = false;
   for (std::size_t b = 0; b < nb; ++b) {
-    bonds.ia[b] = bonds.id_a[b] < s.next_id ? bonds.index_of_id[bonds.id_a[b]] : kNone;
-    bonds.ib[b] = bonds.id_b[b] < s.next_id ? bonds.index_of_id[bonds.id_b[b]] : kNone;
+    bonds.ia[b] = bonds.map[bonds.id_a[b]];
+    bonds.ib[b] = bonds.map[bonds.id_b[b]];
     bonds.intact[b] = bonds.ia[b] != kNone && bonds.ib[b] != kNone ? 1 : 0;
     gone |= bonds.intact[b] == 0;
   }
   if (gone) bonds.lost += compact(bonds, bonds.intact);
-  bonds.map_builds = s.nl.builds;
-  bonds.map_n = s.n;
-  bonds.map_next_id = s.next_id;
-  bonds.map_ids = s.id.data();
+  bonds.indices_valid = true;
 }
 
 inline BondKinematics kinematics(const State& s, std::uint32_t a, std::uint32_t b) {
@@ -121,7 +115,7 @@ void scatter(State& s, const Bonds& bonds) {
 
 std::size_t Bonds::bytes() const {
   return cap(params) + cap(constants) + cap(id_a) + cap(id_b) + cap(kind) + cap(history) + cap(ia) +
-         cap(ib) + cap(index_of_id) + cap(load) + cap(intact);
+         cap(ib) + map.bytes() + cap(load) + cap(intact);
 }
 
 double Bonds::energy() const {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/bond_law.h"
+#include "dem/id_map.h"
 #include "dem/model.h"
 #include "dem/state.h"
 #include "dem/step.h"
@@ -31,13 +32,10 @@ struct Bonds {
   std::size_t parallel_min = 4096;
 
   // Cache: current indices of each bond's particles, valid while the state is not
-  // re-sorted (checked by nl.builds, n and next_id; see map_indices in bonds.cpp).
-  std::vector<std::uint32_t> ia, ib;       // (bonds)
-  std::vector<std::uint32_t> index_of_id;  // id -> index or kNone (state.next_id)
-  std::uint64_t map_builds = ~std::uint64_t{0};
-  std::size_t map_n = 0;
-  std::uint32_t map_next_id = 0;
-  const std::uint32_t* map_ids = nullptr;  // state.id.data() when the map was made
+  // re-sorted (IdIndexMap::refresh) and no bond was added (see map_indices in bonds.cpp).
+  std::vector<std::uint32_t> ia, ib;  // (bonds)
+  IdIndexMap map;
+  bool indices_valid = false;
   // Scratch of the force pass (bonds): the load of each bond, and whether it broke.
   std::vector<BondLoad> load;
   std::vector<std::uint8_t> intact;

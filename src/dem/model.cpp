@@ -113,11 +113,24 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
     if (!(l->initial_content >= 0.0 && l->initial_content <= l->saturation && l->saturation < 1.0))
       bad("dem: liquid contents need 0 <= initial_content <= saturation < 1");
   }
+  if (spec_.templates.size() > 65535) bad("dem: too many clump templates");
+  for (const ClumpTemplate& t : spec_.templates) {
+    if (t.material < 0 || static_cast<std::size_t>(t.material) >= nm)
+      bad(fmt::format("dem: clump template '{}' has no valid material", t.name));
+    if (t.offset.empty() || t.offset.size() > 65535)
+      bad(fmt::format("dem: clump template '{}' needs 1 to 65535 spheres", t.name));
+  }
 }
 
 int Model::material_index(const std::string& name) const {
   for (std::size_t i = 0; i < spec_.materials.size(); ++i)
     if (spec_.materials[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Model::template_index(const std::string& name) const {
+  for (std::size_t i = 0; i < spec_.templates.size(); ++i)
+    if (spec_.templates[i].name == name) return static_cast<int>(i);
   return -1;
 }
 

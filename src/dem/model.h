@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/vec.h"
+#include "dem/clump_template.h"
 
 namespace tilth::dem {
 
@@ -100,6 +101,7 @@ struct ModelSpec {
   double source_speed = 0.0;
   double dt_safety = 1.0;            // -, dt above dt_safety * stable limit is refused (timestep.h)
   std::optional<LiquidSpec> liquid;  // absent: no particle carries liquid
+  std::vector<ClumpTemplate> templates;  // rigid clumps the run may make (dem/clump_motion.h)
 };
 
 // Add the five walls of an open-topped bin (or six with a lid) as planes facing inward.
@@ -126,6 +128,8 @@ class Model {
   const std::vector<PlaneWall>& planes() const { return spec_.planes; }
   RollingModel rolling() const { return spec_.rolling; }
   double max_speed() const { return max_speed_; }
+  const std::vector<ClumpTemplate>& templates() const { return spec_.templates; }
+  int template_index(const std::string& name) const;  // -1 when absent
 
  private:
   ModelSpec spec_;

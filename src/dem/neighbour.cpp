@@ -1,6 +1,7 @@
 // Cell-grid neighbour lists with spatial sorting (see neighbour.h).
 #include "dem/neighbour.h"
 
+#include "dem/clump_motion.h"
 #include "dem/liquid.h"
 
 #include <algorithm>
@@ -169,10 +170,13 @@ void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& ke
   std::uint32_t next = 0;
   std::uint64_t spent = 0;
   double mass_out = 0.0;
+  // A clump leaves whole when one of its members does.
+  const std::vector<std::uint8_t> clump_out = clumps_outside(d, s);
   // remove_where asks once per particle, in index order.
   s.remove_where([&](std::size_t i) {
     const bool is_spent = wet && liquid_spent(model, s, i);
-    const bool out = !is_spent && !d.contains(s.x[i], s.y[i], s.z[i]);
+    const bool out = !is_spent && (!d.contains(s.x[i], s.y[i], s.z[i]) ||
+                                   (s.is_member(i) && clump_out[s.body[i]]));
     if (out) {
       mass_out += s.mass[i];
       // A particle made since the last exchange has no content yet: it leaves with its
@@ -187,6 +191,25 @@ void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& ke
   });
   s.removed_mass += mass_out;
   s.spent += spent;
+  if (s.clumps.size() > 0) drop_clumps(s, clump_out);
+}
+
+// Drops the pairs of two members of one clump from the list (they are one rigid body).
+void drop_clump_internal_pairs(State& s) {
+  NeighbourList& nl = s.nl;
+  const std::uint32_t* body = s.body.data();
+  std::uint32_t* rs = nl.row_start.data();
+  std::uint32_t* nbr = nl.nbr.data();
+  std::uint32_t w = 0, p = 0;
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const std::uint32_t end = rs[i + 1];
+    rs[i] = w;
+    for (; p < end; ++p)
+      if (body[i] == kNone || body[nbr[p]] != body[i]) nbr[w++] = nbr[p];
+  }
+  rs[s.n] = w;
+  nl.pairs = w;
+  nl.nbr.resize(w);
 }
 
 }  // namespace
@@ -307,6 +330,7 @@ void rebuild_neighbours(const Model& model, State& s) {
     permute(*v, nl.order, nl.scratch, n);
   for (auto* v : s.optional_fields()) permute(*v, nl.order, nl.scratch, n);
   permute(s.id, nl.order, nl.cell_of, n);
+  if (!s.body.empty()) permute(s.body, nl.order, nl.cell_of, n);
   {
     for (std::size_t k = 0; k < n; ++k) nl.cell_of[k] = s.material[nl.order[k]];
     for (std::size_t k = 0; k < n; ++k) s.material[k] = static_cast<std::uint16_t>(nl.cell_of[k]);
@@ -423,6 +447,7 @@ void rebuild_neighbours(const Model& model, State& s) {
     rs[n] = static_cast<std::uint32_t>(total);
   }
   nl.row_start[n] = static_cast<std::uint32_t>(nl.pairs);
+  if (!s.body.empty()) drop_clump_internal_pairs(s);
   const std::size_t m = nl.pairs;
   for (auto* v : {&nl.sx, &nl.sy, &nl.sz}) {
     if (v->capacity() < m) v->reserve(m + m / 8);  // grow by an eighth, not doubling

@@ -19,6 +19,8 @@ struct SplitMix {
   }
   // Uniform in [0, 1).
   double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  // Uniform in [a, b).
+  double uniform(double a, double b) { return a + (b - a) * unit(); }
   // Standard normal (Box-Muller; 1 - unit() keeps the logarithm finite).
   double normal() {
     const double u = 1.0 - unit(), v = unit();

@@ -29,6 +29,7 @@ std::uint32_t State::add_sphere(const Vec3& pos, double r, double density, int m
   inertia.push_back(0.4 * m * r * r);
   material.push_back(static_cast<std::uint16_t>(mat));
   id.push_back(next_id);
+  if (!body.empty()) body.push_back(kNone);
   // The liquid module fills in a new particle's content (it knows the model).
   for (auto* v : optional_fields()) {
     v->push_back(std::numeric_limits<double>::quiet_NaN());
@@ -50,6 +51,7 @@ void State::reserve(std::size_t count) {
     v->reserve(count);
   material.reserve(count);
   id.reserve(count);
+  if (!body.empty()) body.reserve(count);
   for (auto* v : optional_fields()) v->reserve(count);
 }
 
@@ -85,7 +87,7 @@ std::size_t State::bytes() const {
         &fx,    &fy,    &fz,    &tx,     &ty,     &tz,     &radius,    &mass, &inertia,
         &nl.sx, &nl.sy, &nl.sz, &nl.wsx, &nl.wsy, &nl.wsz, &nl.scratch})
     b += cap(*v);
-  b += cap(material) + cap(id) + cap(nl.wall_w);
+  b += cap(material) + cap(id) + cap(body) + clumps.bytes() + cap(nl.wall_w);
   for (const auto* v : {&nl.row_start, &nl.nbr, &nl.slab_start, &nl.wall_p, &nl.cell_of,
                         &nl.cell_start, &nl.order, &nl.index_of_id, &nl.saved_a, &nl.saved_b})
     b += cap(*v);
@@ -97,14 +99,23 @@ std::size_t State::bytes() const {
 double State::kinetic_energy() const {
   double e = 0.0;
   for (std::size_t i = 0; i < n; ++i)
-    e += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]) +
-         0.5 * inertia[i] * (wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]);
+    if (!is_member(i))
+      e += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]) +
+           0.5 * inertia[i] * (wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]);
+  // Rigid body: 1/2 M v^2 + 1/2 sum_k pi_k^2 / I_k, pi = R^T L (body frame).
+  for (std::size_t c = 0; c < clumps.size(); ++c) {
+    const Vec3 pi = clumps.q[c].conjugate() * clumps.L[c];
+    e += 0.5 * clumps.mass[c] * clumps.v[c].squaredNorm() +
+         0.5 * pi.cwiseProduct(pi).cwiseQuotient(clumps.inertia[c]).sum();
+  }
   return e;
 }
 
 Vec3 State::momentum() const {
   Vec3 p = Vec3::Zero();
-  for (std::size_t i = 0; i < n; ++i) p += mass[i] * Vec3(vx[i], vy[i], vz[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!is_member(i)) p += mass[i] * Vec3(vx[i], vy[i], vz[i]);
+  for (std::size_t c = 0; c < clumps.size(); ++c) p += clumps.mass[c] * clumps.v[c];
   return p;
 }
 

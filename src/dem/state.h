@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/vec.h"
+#include "dem/clumps.h"
+#include "dem/id_map.h"
 #include "dem/model.h"
 
 namespace tilth::dem {
@@ -57,6 +59,10 @@ struct State {
   std::vector<double> inertia;          // kg m^2, 2/5 m r^2 for a solid sphere (n)
   std::vector<std::uint16_t> material;  // index into Model::materials (n)
   std::vector<std::uint32_t> id;        // stable particle id, never reused (n)
+  // Clump each particle is a member of (its Clumps::id), kNone for a free sphere (n); empty
+  // while the state has no clumps. Members of one clump never touch each other.
+  std::vector<std::uint32_t> body;
+  Clumps clumps;  // rigid bodies made of member spheres (dem/clump_motion.h)
   // Liquid (dem/liquid.h), allocated only when the model has a liquid: liquid mass each
   // particle holds, and what it held when made (kg, n). NaN: not yet set (a particle added
   // since the last exchange; dem/liquid.cpp gives it the model's initial content).
@@ -93,11 +99,13 @@ struct State {
   std::vector<const std::vector<double>*> optional_fields() const;
   // Bytes held by every array of the state (capacity), for the memory figure.
   std::size_t bytes() const;
-  double kinetic_energy() const;  // J, translational + rotational
-  Vec3 momentum() const;          // kg m/s
+  // J, translational + rotational; a clump counts as its rigid body, not its members.
+  double kinetic_energy() const;
+  Vec3 momentum() const;  // kg m/s, likewise
+  bool is_member(std::size_t i) const { return !body.empty() && body[i] != IdIndexMap::kMissing; }
 };
 
-inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kNone = IdIndexMap::kMissing;
 
 template <class Pred>
 double State::remove_where(Pred drop) {
@@ -116,6 +124,7 @@ double State::remove_where(Pred drop) {
       for (auto* v : extra) (*v)[w] = (*v)[i];
       material[w] = material[i];
       id[w] = id[i];
+      if (!body.empty()) body[w] = body[i];
     }
     ++w;
   }
@@ -128,6 +137,7 @@ double State::remove_where(Pred drop) {
   for (auto* v : extra) v->resize(w);
   material.resize(w);
   id.resize(w);
+  if (!body.empty()) body.resize(w);
   return mass_dropped;
 }
 

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "dem/clump_motion.h"
 #include "dem/contact_kernel.h"
 #include "dem/liquid.h"
 #include "dem/mesh_walls.h"
@@ -588,6 +589,28 @@ double kick_drift(const Model& model, State& s, double kick, double dt, bool cle
   return disp2;
 }
 
+// kick_drift of every particle, with clump members then set by their clumps (their loads
+// collected first: the sphere kick may clear them).
+double kick_all(const Model& model, State& s, double kick, double dt, bool clear, int& bad) {
+  if (s.clumps.size() == 0) return kick_drift(model, s, kick, dt, clear, bad);
+  collect_clump_loads(s);
+  int spheres_bad = 0;
+  const double disp2 = kick_drift(model, s, kick, dt, clear, spheres_bad);
+  // The sphere kick moved members as if free (overwritten below): only a free sphere's
+  // trouble counts (rare path, so a plain scan).
+  if (spheres_bad) {
+    const double vmax2 = model.max_speed() * model.max_speed();
+    for (std::size_t i = 0; i < s.n && !bad; ++i) {
+      if (s.is_member(i)) continue;
+      const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+      const double w2 =
+          (s.wx[i] * s.wx[i] + s.wy[i] * s.wy[i] + s.wz[i] * s.wz[i]) * s.radius[i] * s.radius[i];
+      bad |= !(v2 <= vmax2 && w2 <= vmax2 && std::isfinite(s.x[i] + s.y[i] + s.z[i])) ? 1 : 0;
+    }
+  }
+  return std::max(disp2, move_clumps(model, s, kick, dt, bad));
+}
+
 }  // namespace
 
 void compute_forces(const Model& model, State& s, MeshWalls* meshes) {
@@ -596,7 +619,8 @@ void compute_forces(const Model& model, State& s, MeshWalls* meshes) {
 
 // Velocity Verlet (Swope et al. 1982), as LIGGGHTS fix nve/sphere: v += dt/2 a; x += dt v;
 // forces at the new x (with the half-step velocity in the damping); v += dt/2 a. The same
-// for the angular velocity of the spheres (no orientation is tracked).
+// for the angular velocity of the spheres (no orientation is tracked). Clumps take the same
+// kicks and drifts as rigid bodies (clump_motion.h).
 void step(const Model& model, State& s, MeshWalls* meshes) { advance(model, s, 1, meshes); }
 
 // Steps k and k+1 share one pass: the closing half kick of k and the opening half kick of
@@ -616,9 +640,9 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
   const double dt = model.dt();
   const double h = 0.5 * dt;
   const bool liquid = model.spec().liquid.has_value();
-  const bool fuse = meshes == nullptr && !hooks.after_forces && !liquid;
+  const bool fuse = meshes == nullptr && !hooks.after_forces && !liquid && s.clumps.size() == 0;
   int bad = 0;
-  double disp2 = kick_drift(model, s, h, dt, true, bad);
+  double disp2 = kick_all(model, s, h, dt, true, bad);
   for (std::uint64_t k = 0; k < steps; ++k) {
     // Positions are now those of t + dt (diagnostics of the force pass report that time).
     s.time += dt;
@@ -642,9 +666,9 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
       // Liquid moves between the particles that touch at the new positions.
       if (liquid) exchange_liquid(model, s);
       if (!last) {
-        disp2 = kick_drift(model, s, dt, dt, true, bad);
+        disp2 = kick_all(model, s, dt, dt, true, bad);
       } else {
-        kick_drift(model, s, h, 0.0, false, bad);
+        kick_all(model, s, h, 0.0, false, bad);
       }
     }
     if (bad) speed_failure(model, s);
