@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "couple/bed_source.h"
 #include "dem/bed.h"
+#include "dem/bond_timestep.h"
 #include "dem/liquid.h"
 #include "dem/step.h"
 
@@ -228,6 +229,10 @@ void Simulation::form_bonds_when_due() {
   dem::form_bonds(
       *bed_, *bonds_, bm.params, [&](std::size_t i) { return bed_->material[i] == material; },
       bm.max_gap);
+  // A dt the bonds make unstable is refused now, with the numbers (dem/bond_timestep.h).
+  const scene::BedSpec& spec = model_.bed->spec;
+  dem::check_bond_time_step(*model_.bed->dem, *bed_, *bonds_,
+                            spec.dt ? spec.dt_where : spec.bonds->where);
   bonds_formed_ = true;
 }
 
