@@ -18,6 +18,7 @@
 #include "couple/bed_source.h"
 #include "couple/simulation.h"
 #include "dem/bed.h"
+#include "dem/bond_timestep.h"
 #include "dem/step.h"
 #include "model/model.h"
 #include "scene/spec.h"
@@ -180,6 +181,18 @@ void print_cost(const model::Model& m, std::unique_ptr<dem::State> bed) {
                2.0 * static_cast<double>(b->size() + b->broken) /
                    static_cast<double>(std::max<std::size_t>(1, particles)),
                static_cast<double>(b->bytes()) / 1e6);
+  if (const dem::Bonds* b = sim.bonds()) {
+    // The same estimate the run refuses a dt by (when the bonds form), at the probe's end.
+    const dem::BondStepEstimate e = dem::estimate_bond_time_step(sim.bed(), *b);
+    const double dt = m.bed->dem->dt();
+    fmt::print(
+        "  time step {:g} s: omega_max dt = {:.3g} (Verlet needs < 2, accepted <= {:.3g}); {}\n",
+        dt, e.omega_max * dt, e.omega_max * m.bed->dem->spec().dt_safety * e.stable_dt,
+        e.describe());
+  } else if (m.bed && m.bed->bonds) {
+    fmt::print("bonds     form at t = {:g} s, after the probe: their time step is checked then\n",
+               m.bed->bonds->at);
+  }
   fmt::print("time      end {:g} s: {} steps of {:g} s{}\n", m.scene.time.end, m.base_steps(),
              m.base_dt(),
              m.has_machine() && m.bed ? fmt::format(", Bullet every {} (mbd_dt {:g} s)",
@@ -204,6 +217,11 @@ void print_bed_report(const couple::BedReport& r) {
       r.reused ? ""
                : fmt::format("; settled {:.3g} s simulated, KE {:.3g} J{}", r.settle_time,
                              r.kinetic_energy, r.settled ? "" : " (NOT below the bound)"));
+  if (r.clumps > 0)
+    fmt::print("clumps    {} ({:.4g} kg{})\n", r.clumps, r.clump_mass,
+               r.clump_area > 0.0 ? fmt::format(", {:.4g} kg/m^2 strewn on {:.4g} m^2",
+                                                r.clump_mass / r.clump_area, r.clump_area)
+                                  : std::string());
 }
 
 }  // namespace

@@ -71,6 +71,10 @@ void Summary::set_bed(const couple::BedReport& r) {
   b["density_cubes"] = static_cast<long>(r.cubes);
   b["removed_while_preparing"] = static_cast<long>(r.removed_while_preparing);
   b["memory_bytes"] = static_cast<long>(r.bytes);
+  if (r.clumps > 0) {
+    b["clumps"] = static_cast<long>(r.clumps);
+    b["clump_mass_kg"] = r.clump_mass;
+  }
   json_["bed"] = b;
 }
 

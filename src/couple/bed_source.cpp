@@ -53,9 +53,15 @@ void measure(const model::BedModel& bed, const dem::State& s, BedReport& r) {
   r.bulk_density = d.mean;
   r.bulk_density_min = d.min;
   r.bulk_density_max = d.max;
-  if (s.n > 0)
+  r.clumps = s.clumps.size();
+  r.clump_mass = 0.0;
+  for (double m : s.clumps.mass) r.clump_mass += m;
+  // The first free sphere gives the (adjusted) particle density.
+  std::size_t first = 0;
+  while (first < s.n && s.is_member(first)) ++first;
+  if (first < s.n)
     r.particle_density =
-        s.mass[0] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.radius[0], 3));
+        s.mass[first] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.radius[first], 3));
 }
 
 }  // namespace
@@ -121,6 +127,21 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
     sr.settled = again.settled;
     sr.kinetic_energy = again.kinetic_energy;
   }
+  if (!bed.strews.empty()) {
+    // Clumps are laid on the settled (and adjusted) soil, then settle with it.
+    const double surface = surface_height(*state);
+    for (const dem::StrewFill& sf : bed.strews) {
+      const dem::StrewResult res = dem::strew_clumps(model, *state, sf, surface);
+      r.clump_area += res.area;
+    }
+    if (progress)
+      progress(fmt::format("bed: {} clumps strewn on {:.4g} m^2; settling", state->clumps.size(),
+                           r.clump_area));
+    dem::SettleResult again = dem::settle(model, *state, f.settle_energy, max_steps);
+    r.settle_time += static_cast<double>(again.steps) * model.dt();
+    sr.settled = again.settled;
+    sr.kinetic_energy = again.kinetic_energy;
+  }
   r.settled = sr.settled;
   r.kinetic_energy = sr.kinetic_energy;
   measure(bed, *state, r);
@@ -160,6 +181,20 @@ void check_loaded_time_step(const model::BedModel& bed, const dem::State& state)
                                  dt, e.stable_dt, bed.spec.file, e.describe()));
 }
 
+void check_loaded_clumps(const model::BedModel& bed, const dem::State& state) {
+  const auto& templates = bed.dem->templates();
+  for (std::size_t c = 0; c < state.clumps.size(); ++c) {
+    const std::size_t k = state.clumps.templ[c];
+    if (k >= templates.size() || templates[k].offset.size() != state.clumps.members[c])
+      throw InputError(
+          bed.spec.file_where,
+          fmt::format("bed file '{}' holds clumps of template #{} with {} spheres, "
+                      "which bed.templates does not define ({} templates); give the "
+                      "templates the bed was made with, or prepare it again",
+                      bed.spec.file, k + 1, state.clumps.members[c], templates.size()));
+  }
+}
+
 std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, BedReport& r,
                                        const std::function<void(const std::string&)>& progress) {
   const std::string& file = bed.spec.file;
@@ -170,6 +205,7 @@ std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, B
       auto t0 = std::chrono::steady_clock::now();
       auto state = std::make_unique<dem::State>(dem::load_bed(file));
       check_loaded_time_step(bed, *state);
+      check_loaded_clumps(bed, *state);
       r.reused = true;
       measure(bed, *state, r);
       r.settled = true;

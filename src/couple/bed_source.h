@@ -27,6 +27,9 @@ struct BedReport {
   std::size_t cubes = 0;
   std::size_t bytes = 0;                      // memory of the state
   std::uint64_t removed_while_preparing = 0;  // particles that left the domain while settling
+  std::size_t clumps = 0;                     // clumps in the bed (bed.strew)
+  double clump_mass = 0.0;                    // kg, their mass
+  double clump_area = 0.0;                    // m^2, the area they were strewn on (prepared)
 };
 
 // The bed's surface: the 99th percentile of the particle tops (z + r), so that a few
@@ -42,6 +45,10 @@ bool saved_bed_usable(const model::BedModel& bed);
 // A bed read from a file brings its own particle sizes: refuse a bed.dt above their
 // stable limit (InputError at bed.dt, or at bed.file when dt is auto).
 void check_loaded_time_step(const model::BedModel& bed, const dem::State& state);
+
+// A bed read from a file brings its own clumps: refuse those whose template index or
+// sphere count the scene's bed.templates do not match (InputError at bed.file).
+void check_loaded_clumps(const model::BedModel& bed, const dem::State& state);
 
 // `force`: prepare even when a matching bed file exists. `progress` gets a line now and then.
 std::unique_ptr<dem::State> obtain_bed(

@@ -25,7 +25,8 @@ FrameProbe::FrameProbe(const model::Model& model, const scene::FramesSpec& spec,
 
 render::SphereSet ParticleColouring::set(const dem::State& bed, const std::string& color,
                                          const std::vector<std::string>& material_names,
-                                         const dem::Bonds* bonds) {
+                                         const dem::Bonds* bonds,
+                                         const std::vector<std::string>& template_names) {
   const std::size_t n = bed.n;
   render::SphereSet s;
   s.x = std::span<const double>(bed.x.data(), n);
@@ -78,8 +79,26 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
     s.scalar_max = 3.0;
     s.label = "start layer";
     s.category_names = {"0-50 mm", "50-100 mm", "100-150 mm", "deeper"};
+  } else if (color == "kind" && !bed.body.empty()) {
+    // Free spheres by material, clump members by template after them (straw and soil
+    // differ even when one material makes both).
+    std::vector<std::uint32_t> templ_of(bed.clumps.next_id, 0);
+    std::uint32_t templates = 0;
+    for (std::size_t c = 0; c < bed.clumps.size(); ++c) {
+      templ_of[bed.clumps.id[c]] = bed.clumps.templ[c];
+      templates = std::max(templates, static_cast<std::uint32_t>(bed.clumps.templ[c]) + 1u);
+    }
+    const auto nm = static_cast<double>(material_names.size());
+    for (std::size_t i = 0; i < n; ++i)
+      scalar_[i] = bed.is_member(i) ? nm + templ_of[bed.body[i]] : bed.material[i];
+    s.map = render::ColourMap::categorical;
+    s.label = "kind";
+    s.category_names = material_names;
+    for (std::uint32_t k = 0; k < templates; ++k)
+      s.category_names.push_back(k < template_names.size() ? template_names[k]
+                                                           : fmt::format("clump template {}", k));
   } else {
-    // material, or kind: with sphere beds every particle kind is one material.
+    // material, or kind without clumps: every particle kind is then one material.
     for (std::size_t i = 0; i < n; ++i) scalar_[i] = bed.material[i];
     s.map = render::ColourMap::categorical;
     s.label = "material";
@@ -124,7 +143,9 @@ render::Frame FrameProbe::build(const mbd::Multibody* machine, const dem::State*
   if (bed && bed->n > 0) {
     std::vector<std::string> names;
     for (const auto& m : model_.bed->dem->materials()) names.push_back(m.name);
-    f.spheres.push_back(colouring_.set(*bed, spec_.color, names, bonds));
+    std::vector<std::string> templates;
+    for (const auto& t : model_.bed->dem->templates()) templates.push_back(t.name);
+    f.spheres.push_back(colouring_.set(*bed, spec_.color, names, bonds, templates));
     const scene::BedSpec& b = model_.bed->spec;
     render::BoxOutline bin;
     bin.lo = b.bin_lo;

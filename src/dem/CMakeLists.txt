@@ -4,7 +4,7 @@
 add_subdirectory(mesh)
 add_library(tilth_dem model.cpp state.cpp neighbour.cpp step.cpp timestep.cpp bed.cpp
   mesh_walls.cpp liquid.cpp factory.cpp bonds.cpp bond_form.cpp
-  tube.cpp clump_template.cpp clumps.cpp clump_motion.cpp bond_timestep.cpp)
+  tube.cpp clump_template.cpp clumps.cpp clump_motion.cpp strew.cpp bond_timestep.cpp)
 target_link_libraries(tilth_dem PUBLIC tilth_core tilth_dem_mesh OpenMP::OpenMP_CXX
   PRIVATE tilth_warnings)
 # -fno-math-errno -fno-trapping-math: sqrt without the errno branch and selects instead of

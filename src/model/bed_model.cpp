@@ -135,6 +135,34 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
     source_kinds.push_back({st.material, src.radius - 3.0 * src.radius_sd});
     fastest = std::max(fastest, src.velocity.norm());
   }
+  // Clump templates: their members are particles of the bed (pairs, stable step).
+  for (const scene::TemplateSpec& t : b.templates) {
+    const int mi = source_material(t.material, t.material_where);
+    const double rho = b.materials[static_cast<std::size_t>(mi)].density;
+    try {
+      ms.templates.push_back(
+          dem::make_line_template(t.name, t.spheres, t.radius, t.length, rho, mi));
+    } catch (const InputError& e) {
+      throw InputError(t.where, e.message());
+    }
+    source_kinds.push_back({mi, t.radius});
+  }
+  for (const scene::StrewSpec& st : b.strew) {
+    dem::StrewFill sf;
+    for (std::size_t k = 0; k < b.templates.size(); ++k)
+      if (b.templates[k].name == st.templ) sf.templ = static_cast<int>(k);
+    sf.mass_per_area = st.mass_per_area;
+    const auto& fr = b.fill->region;
+    sf.region = st.region ? dem::Box{(*st.region)[0], (*st.region)[1]}
+                : fr      ? dem::Box{(*fr)[0], (*fr)[1]}
+                          : dem::Box{b.bin_lo, b.bin_hi};
+    if ((sf.region.lo.head<2>().array() < b.bin_lo.head<2>().array()).any() ||
+        (sf.region.hi.head<2>().array() > b.bin_hi.head<2>().array()).any())
+      throw InputError(st.where, "bed.strew: the region must lie inside the bin");
+    sf.lying = st.orientation == "lying";
+    sf.seed = st.seed;
+    bm.strews.push_back(sf);
+  }
   for (const scene::NozzleSpec& nz : nozzles) {
     const int mi = source_material(nz.material, nz.material_where);
     // A droplet of the liquid shrinks to min_volume_fraction of its volume before it is spent.
@@ -254,6 +282,17 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
         "{:.17g} {:.17g}\n",
         t.material, t.radius, t.length, t.outer_diameter, t.wall, t.rings, t.per_ring, t.axis.x(),
         t.axis.y(), t.axis.z(), t.centre.x(), t.centre.y(), t.centre.z(), t.angle);
+  }
+  for (const scene::TemplateSpec& t : b.templates)
+    r += fmt::format("template {} {} {} {:.17g} {:.17g}\n", t.name, t.material, t.spheres, t.radius,
+                     t.length);
+  for (const scene::StrewSpec& st : b.strew) {
+    r += fmt::format("strew {} {} {:.17g} {} {}", st.name, st.templ, st.mass_per_area,
+                     st.orientation, st.seed);
+    if (st.region)
+      r += fmt::format(" {:.17g} {:.17g} {:.17g} {:.17g}", (*st.region)[0].x(), (*st.region)[0].y(),
+                       (*st.region)[1].x(), (*st.region)[1].y());
+    r += "\n";
   }
   bm.recipe = r;
   return bm;

@@ -13,6 +13,7 @@
 #include "dem/bond_law.h"
 #include "dem/factory.h"
 #include "dem/model.h"
+#include "dem/strew.h"
 #include "dem/timestep.h"
 #include "dem/tube.h"
 #include "scene/bed_spec.h"
@@ -38,6 +39,7 @@ struct BedModel {
   std::size_t fill_count = 0;            // spheres the lattice fill (or the tube) makes
   std::optional<BondModel> bonds;        // only with bed.bonds
   std::vector<dem::StreamSpec> streams;  // bed.sources, in scene order
+  std::vector<dem::StrewFill> strews;    // bed.strew, in scene order (templates in dem)
   // Everything that decides the settled bed, as text: a saved bed is reused only when its
   // recipe is the same.
   std::string recipe;

@@ -109,6 +109,31 @@ struct SourceSpec {
   std::uint64_t seed = 1;
 };
 
+// bed.templates.NAME: a rigid clump of `spheres` equal spheres evenly along a line, end to
+// end `length` (SPEC M1 and M2 straw, M4 stalk; dem/clump_template.h).
+struct TemplateSpec {
+  std::string name;
+  SourceLocation where;
+  std::string material;
+  SourceLocation material_where;
+  int spheres = 0;
+  double radius = 0.0;  // m
+  double length = 0.0;  // m
+};
+
+// bed.strew.NAME: clumps of a template laid at random on the settled bed (SPEC M1: straw at
+// 0.3 kg/m^2), then settled with it.
+struct StrewSpec {
+  std::string name;
+  SourceLocation where;
+  std::string templ;
+  SourceLocation templ_where;
+  double mass_per_area = 0.0;                 // kg/m^2 of the region's floor area
+  std::optional<std::array<Vec3, 2>> region;  // m, x-y area (z ignored); default the fill's
+  std::string orientation = "lying";          // or "random" (uniform over all rotations)
+  std::uint64_t seed = 1;
+};
+
 struct BedSpec {
   SourceLocation where;
   std::vector<MaterialSpec> materials;
@@ -125,7 +150,9 @@ struct BedSpec {
   std::optional<BondsSpec> bonds;  // absent: no bonds, nothing allocated for them
   std::optional<LiquidModelSpec> liquid;
   std::vector<SourceSpec> sources;
-  std::string file;  // where the settled bed is kept ("" = nowhere)
+  std::vector<TemplateSpec> templates;  // rigid clumps (none: nothing allocated)
+  std::vector<StrewSpec> strew;         // clumps laid on the bed when it is prepared
+  std::string file;                     // where the settled bed is kept ("" = nowhere)
   SourceLocation file_where;
   // Overlap (of the radii sum) beyond which a run stops as blown up. Why 0.5: soft soils hit
   // at tool speeds overlap physically by 0.2 (Hertz, M1 soil at 5 m/s); a blow-up goes far

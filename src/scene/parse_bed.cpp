@@ -5,6 +5,7 @@
 
 #include "scene/parse_bed.h"
 #include "scene/parse_bonded.h"
+#include "scene/parse_clumps.h"
 #include "scene/parse_sources.h"
 #include "scene/spec.h"
 
@@ -141,6 +142,15 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   if (auto br = r.optional_map("bonds")) b.bonds = read_bonds(*br);
   if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);
   for (auto& [name, sr] : r.named_maps("sources")) b.sources.push_back(read_source(name, sr));
+  for (auto& [name, tr] : r.named_maps("templates")) b.templates.push_back(read_template(name, tr));
+  for (auto& [name, sr] : r.named_maps("strew")) {
+    b.strew.push_back(read_strew(name, sr));
+    const StrewSpec& st = b.strew.back();
+    bool known = false;
+    for (const TemplateSpec& t : b.templates) known |= t.name == st.templ;
+    if (!known) sr.fail("template", fmt::format("no template '{}' in bed.templates", st.templ));
+    if (!b.fill) sr.fail("", "bed.strew lays clumps on a filled bed: it needs bed.fill");
+  }
   b.max_overlap =
       r.quantity_or("max_overlap", dim::kNone, b.max_overlap, Range::between(0.01, 1.0));
   if (r.has("file")) {
