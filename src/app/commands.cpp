@@ -137,6 +137,21 @@ void print_bed(const model::BedModel& b) {
                src.rate > 0.0 ? fmt::format("{:g} per s", src.rate)
                               : fmt::format("{:g} kg/s", src.mass_rate),
                src.start);
+  for (const dem::ClumpTemplate& t : b.dem->templates())
+    fmt::print(
+        "  clump   {:<10} {} spheres of '{}', r = {:g} mm, {:g} mm long: {:.4g} g, principal "
+        "moments {:.3g} {:.3g} {:.3g} kg m^2{}\n",
+        t.name, t.offset.size(), b.dem->materials()[static_cast<std::size_t>(t.material)].name,
+        t.radius[0] * 1e3, 2.0 * t.extent * 1e3, t.mass * 1e3, t.inertia[0], t.inertia[1],
+        t.inertia[2], t.overlapping ? " (spheres overlap: union integrated)" : "");
+  for (const dem::StrewFill& sf : b.strews) {
+    const dem::ClumpTemplate& t = b.dem->templates()[static_cast<std::size_t>(sf.templ)];
+    const double area =
+        (sf.region.hi.x() - sf.region.lo.x()) * (sf.region.hi.y() - sf.region.lo.y());
+    fmt::print("  strew   '{}' at {:g} kg/m^2 on {:g} m^2: {} clumps, {}\n", t.name,
+               sf.mass_per_area, area, std::llround(sf.mass_per_area * area / t.mass),
+               sf.lying ? "lying at random headings" : "random orientations");
+  }
   if (s.tube) {
     const dem::TubeFill t = model::tube_fill(b);
     fmt::print(

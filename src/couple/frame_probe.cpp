@@ -95,8 +95,9 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
     s.label = "kind";
     s.category_names = material_names;
     for (std::uint32_t k = 0; k < templates; ++k)
-      s.category_names.push_back(k < template_names.size() ? template_names[k]
-                                                           : fmt::format("clump template {}", k));
+      s.category_names.push_back(k < template_names.size()
+                                     ? fmt::format("{} clumps", template_names[k])
+                                     : fmt::format("clump template {}", k));
   } else {
     // material, or kind without clumps: every particle kind is then one material.
     for (std::size_t i = 0; i < n; ++i) scalar_[i] = bed.material[i];

@@ -20,8 +20,8 @@ class ParticleColouring {
  public:
   // The returned set refers to `bed` and to this object's buffer: both must outlive it.
   // `bonds`: for the colouring by bond state (intact bonds per particle); may be null.
-  // `template_names`: the clump templates' (kind colours clump members by template; a
-  // missing name reads "clump template k").
+  // `template_names`: the clump templates' (kind colours clump members by template, as
+  // "NAME clumps"; a missing name reads "clump template k").
   render::SphereSet set(const dem::State& bed, const std::string& color,
                         const std::vector<std::string>& material_names,
                         const dem::Bonds* bonds = nullptr,

@@ -19,6 +19,27 @@ int material_or_fail(const scene::BedSpec& b, const std::string& name,
   throw InputError(where, fmt::format("material '{}' is not in bed.materials ({})", name, names));
 }
 
+// bed.density_scale s: every mass the bed section gives (densities, bulk density, strewn
+// mass) times s, so the scene makes the same particles, s times heavier.
+void scale_density(scene::BedSpec& b, std::size_t nozzles) {
+  const double s = b.density_scale;
+  if (!b.fill && !b.tube)
+    throw InputError(b.density_scale_where,
+                     "bed.density_scale scales the particles the scene makes: it needs bed.fill "
+                     "or bed.tube (a bed file alone keeps its masses)");
+  if (!b.sources.empty() || nozzles > 0)
+    throw InputError(b.density_scale_where,
+                     "bed.density_scale is for quasi-static loading: particles thrown in by "
+                     "sources or nozzles would fly under gravity / density_scale");
+  for (scene::MaterialSpec& m : b.materials) m.density *= s;
+  if (b.fill) {
+    if (b.fill->bulk_density) *b.fill->bulk_density *= s;
+    // Why: the scaled bed settles the same way, sqrt(s) times slower.
+    b.fill->settle_time *= std::sqrt(s);
+  }
+  for (scene::StrewSpec& st : b.strew) st.mass_per_area *= s;
+}
+
 }  // namespace
 
 dem::LatticeFill lattice_fill(const BedModel& bm) {
@@ -55,10 +76,12 @@ dem::TubeFill tube_fill(const BedModel& bm) {
   return tf;
 }
 
-BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
+BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
                      std::span<const scene::NozzleSpec> nozzles) {
   BedModel bm;
-  bm.spec = b;
+  bm.spec = spec;
+  if (spec.density_scale != 1.0) scale_density(bm.spec, nozzles.size());
+  const scene::BedSpec& b = bm.spec;
   dem::ModelSpec ms;
   for (const scene::MaterialSpec& m : b.materials)
     ms.materials.push_back({m.name, m.density, m.shear_modulus, m.poisson});
@@ -206,7 +229,8 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
       ms.pairs.push_back({a, c, {}});
     }
 
-  ms.gravity = gravity;
+  // Why over s: the particles' weights stay as they are (docs/decisions.md).
+  ms.gravity = gravity / b.density_scale;
   ms.max_overlap_fraction = b.max_overlap;
   ms.rolling = b.rolling == "none" ? dem::RollingModel::kNone : dem::RollingModel::kConstantTorque;
   double fill_top =
@@ -254,6 +278,7 @@ BedModel compile_bed(const scene::BedSpec& b, const Vec3& gravity,
   std::string r =
       fmt::format("tilth bed recipe 1\ngravity {:.17g} {:.17g} {:.17g}\ndt {:.17g}\nrolling {}\n",
                   gravity.x(), gravity.y(), gravity.z(), ms.dt, b.rolling);
+  if (b.density_scale != 1.0) r += fmt::format("density_scale {:.17g}\n", b.density_scale);
   for (const auto& m : b.materials)
     r += fmt::format("material {} {:.17g} {:.17g} {:.17g}\n", m.name, m.density, m.shear_modulus,
                      m.poisson);

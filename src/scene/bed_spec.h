@@ -158,6 +158,10 @@ struct BedSpec {
   // at tool speeds overlap physically by 0.2 (Hertz, M1 soil at 5 m/s); a blow-up goes far
   // past 0.5 within steps.
   double max_overlap = 0.5;
+  // Every particle material's density times this, gravity on the bed over it (quasi-static
+  // studies, docs/bonds.md): the particles' weights stay, their inertia grows s times.
+  double density_scale = 1.0;
+  SourceLocation density_scale_where;
 };
 
 }  // namespace tilth::scene

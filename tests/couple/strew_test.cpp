@@ -105,7 +105,7 @@ TEST(Strew, StrawLiesAtRestOnTheSoilAtTheMassPerAreaAsked) {
   const render::SphereSet set =
       colouring.set(*loaded, "kind", {"soil", "straw", "steel"}, nullptr, {"straw"});
   ASSERT_EQ(set.category_names.size(), 4u);
-  EXPECT_EQ(set.category_names[3], "straw");
+  EXPECT_EQ(set.category_names[3], "straw clumps");
   std::size_t straw = 0, soil = 0;
   for (std::size_t i = 0; i < loaded->n; ++i) {
     straw += set.scalar[i] == 3.0 ? 1 : 0;

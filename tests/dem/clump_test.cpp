@@ -50,6 +50,26 @@ TEST(ClumpTemplate, SeparateSpheresMatchTheParallelAxisSums) {
   }
 }
 
+TEST(ClumpTemplate, SpecM2StrawAndM4StalkAsTouchingSpheres) {
+  // M2 straw: 11 spheres of 6 mm touching (132 mm); M4 stalk: the 7 mm x 126 mm cylinder as
+  // 18 touching spheres of 3.5 mm (docs/scene-format.md). Stalk density: 800 kg/m^3 here.
+  const ClumpTemplate m2 = make_line_template("m2_straw", 11, 0.006, 0.132, 241.0, 0);
+  EXPECT_FALSE(m2.overlapping);
+  EXPECT_NEAR(m2.mass / (11 * sphere_mass(0.006, 241.0)), 1.0, 1e-14);
+  EXPECT_NEAR(m2.extent, 0.066, 1e-14);
+  const ClumpTemplate m4 = make_line_template("m4_stalk", 18, 0.0035, 0.126, 800.0, 0);
+  EXPECT_FALSE(m4.overlapping);
+  // Against the solid cylinder it stands for: mass 2/3 of it (spheres fill 2/3 of their
+  // cylinder), transverse moment per mass (3 r^2 + L^2) / 12 within 2 %.
+  const double r = 0.0035, L = 0.126;
+  const double cyl = 800.0 * kPi * r * r * L;
+  EXPECT_NEAR(m4.mass / cyl, 2.0 / 3.0, 1e-12);
+  const double per_mass = (3 * r * r + L * L) / 12.0;
+  EXPECT_NEAR(m4.inertia[1] / m4.mass / per_mass, 1.0, 0.02);
+  std::printf("M4 stalk: %.4g g (cylinder %.4g g), transverse I/m %.4g m^2 (cylinder %.4g)\n",
+              m4.mass * 1e3, cyl * 1e3, m4.inertia[1] / m4.mass, per_mass);
+}
+
 TEST(ClumpTemplate, OverlappingSpheresCountTheirUnionOnce) {
   // Two spheres of radius r, centres d = r apart: union = 2 V - lens, lens volume
   // pi (4 r + d)(2 r - d)^2 / 12 (equal spheres).

@@ -1,0 +1,84 @@
+# M1 tossing-type straw decomposition machine: one crank-rocker shovel unit working a
+# settled strip of the M1 soil bin with chopped maize straw strewn on it at the SPEC's
+# 0.3 kg/m^2 (issue 6): scenes/m1_unit_soil.yaml plus the straw. Straw: 5 spheres of
+# 10 mm in a rigid line, 100 mm long (SPEC M1), lying at random on the surface.
+# Logs crank torque, draft and vertical hitch force; frames/ colour straw and soil apart.
+#   tilth prepare scenes/m1_unit_straw.yaml   (once; tilth run also does it when needed)
+#   tilth run scenes/m1_unit_straw.yaml
+tilth: 1
+name: m1_unit_straw
+
+params:
+  crank_speed: 180 rpm        # SPEC M1: PTO 540 r/min / 3
+  forward_speed: 0.83 m/s     # SPEC M1
+  depth: 150 mm               # SPEC M1 working depth: deepest point of the shovel tip E
+  # Top of the settled strip (99th percentile of particle tops), as `tilth prepare` reports.
+  surface: 0.2640 m
+  # Tip E is 661.3 mm below the crank centre A at its lowest (docs/models/m1_tossing.md).
+  tip_below_crank: 661.3 mm
+
+time:
+  end: 3 s                    # 2.5 m of travel: the unit crosses the strip
+  coupling: 1                 # Bullet with every DEM step (8 kHz)
+  solver_iterations: 50
+  loop_erp: 0.8
+
+bed:
+  # Half SPEC M1's 2.5e-4 s: that is 65 % of the straw's Rayleigh time (0.382 ms, G 5 MPa)
+  # and above tilth's stable limit (0.127 ms: 0.2 x the Hertz contact time of straw at the
+  # bin's impact speed); `tilth check` prints the numbers.
+  dt: 1.25e-4 s
+  materials:                  # SPEC M1
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    straw: {density: 640 kg/m^3, shear_modulus: 5.0e6 Pa, poisson: 0.33}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:                      # SPEC M1
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    straw-straw: {restitution: 0.22, friction: 0.64, rolling_friction: 0.37}
+    soil-straw: {restitution: 0.31, friction: 0.50, rolling_friction: 0.29}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+    straw-steel: {restitution: 0.24, friction: 0.56, rolling_friction: 0.23}
+  bin:
+    # A strip of the 7000 x 2000 x 350 mm M1 bin: 2.5 m long, 0.4 m wide (one unit's
+    # 225 mm share of the 1350 mm width plus room for the soil it throws sideways; an
+    # assumption), deep enough below the 150 mm working depth.
+    size: [2.5 m, 0.4 m, 0.45 m]
+    material: steel
+  fill:
+    material: soil
+    radius: 10 mm             # SPEC M1
+    height: 0.33 m            # lattice height that settles to about 0.26 m
+    bulk_density: 1353 kg/m^3 # SPEC M1, reached by adjusting the particle density
+    cube: 200 mm              # assumption: 300 mm cubes (SPEC) do not fit a 0.26 m deep strip
+    settle: {energy_per_particle: 1e-7 J, max_time: 1.5 s}
+  templates:
+    straw: {material: straw, spheres: 5, radius: 10 mm, length: 100 mm}   # SPEC M1
+  strew:
+    straw: {template: straw, mass_per_area: 0.3 kg/m^2}                  # SPEC M1
+  file: ../out/beds/m1_straw_strip_2500x400.tbed
+
+machine:
+  urdf: ../models/m1_tossing/m1_unit.urdf
+  # Crank centre A 0.4 m behind the bin's start (the shovel starts outside the soil), on the
+  # strip's centre line, high enough for the tip to reach `depth` below the surface.
+  position: [-0.4 m, 0.2 m, $surface - $depth + $tip_below_crank]
+  drives:
+    crank: {joint: crank, speed: $crank_speed, max_torque: 5000 N*m}
+  loops:
+    C: {link_a: coupler, point_a: [0.314 m, 0, 0], link_b: rocker, point_b: [0.314 m, 0, 0]}
+  contacts:
+    coupler: {material: steel}   # the shovel member is the only part that reaches the soil
+  hitch:
+    speed: $forward_speed
+    vertical: held
+
+output:
+  log_every: 2.5 ms
+  stats_from: 1.0 s           # the unit is 0.43 m into the strip: the steady part
+  frames:
+    every: 0.1 s
+    width: 1280
+    height: 720
+    camera: side
+    color: kind
+    slab: {normal: [0, 1, 0], from: 0.12 m, to: 0.28 m}   # the unit's plane, cut away
