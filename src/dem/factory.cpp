@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "dem/clump_motion.h"
 
 namespace tilth::dem {
 
@@ -86,32 +87,82 @@ bool angle_window_open(double angle, double from, double to) {
 }
 
 Stream::Stream(const Model& model, const StreamSpec& spec)
-    : spec_(spec), rng_{spec.seed ^ 0x5EED'F00DULL} {
-  check_size(spec.size, "stream");
-  if (spec.material < 0 || spec.material >= model.material_count())
-    throw InputError({}, "dem: stream: no valid material");
+    : model_(&model), spec_(spec), rng_{spec.seed ^ 0x5EED'F00DULL} {
   if ((spec.rate > 0.0) == (spec.mass_rate > 0.0))
     throw InputError({}, "dem: stream: give a rate or a mass_rate (> 0), not both");
   const Vec3 room = spec.region.hi - spec.region.lo;
+  if (spec.templ >= 0) {
+    if (static_cast<std::size_t>(spec.templ) >= model.templates().size())
+      throw InputError({}, "dem: stream: no valid clump template");
+    const ClumpTemplate& t = model.templates()[static_cast<std::size_t>(spec.templ)];
+    if ((room.array() < 2.0 * t.extent).any())
+      throw InputError({}, fmt::format("dem: stream: the region is smaller than one '{}' clump "
+                                       "({:.4g} m across)",
+                                       t.name, 2.0 * t.extent));
+    spec_.material = t.material;
+    next_radius_ = 0.0;
+    return;
+  }
+  check_size(spec.size, "stream");
+  if (spec.material < 0 || spec.material >= model.material_count())
+    throw InputError({}, "dem: stream: no valid material");
   if ((room.array() < 2.0 * spec.size.largest()).any())
     throw InputError({}, "dem: stream: the region is smaller than the largest particle");
   density_ = model.materials()[static_cast<std::size_t>(spec.material)].density;
   next_radius_ = spec.size.sample(rng_);
 }
 
+bool Stream::place_clump(State& s, std::vector<std::uint32_t>& nearby) {
+  const ClumpTemplate& t = model_->templates()[static_cast<std::size_t>(spec_.templ)];
+  const Box& b = spec_.region;
+  const double e = t.extent;
+  // Why 30 tries: as for spheres (below).
+  for (int attempt = 0; attempt < 30; ++attempt) {
+    const Vec3 p(b.lo.x() + e + rng_.unit() * (b.hi.x() - b.lo.x() - 2 * e),
+                 b.lo.y() + e + rng_.unit() * (b.hi.y() - b.lo.y() - 2 * e),
+                 b.lo.z() + e + rng_.unit() * (b.hi.z() - b.lo.z() - 2 * e));
+    const Quat q = uniform_rotation(rng_);
+    bool free = true;
+    for (std::size_t k = 0; k < t.offset.size() && free; ++k)
+      free = !touches_any(s, nearby, p + q * t.offset[k], t.radius[k]);
+    if (!free) continue;
+    add_clump(*model_, s, spec_.templ, p, q, spec_.velocity);
+    for (std::size_t k = 0; k < t.offset.size(); ++k)
+      nearby.push_back(static_cast<std::uint32_t>(s.n - t.offset.size() + k));
+    return true;
+  }
+  return false;
+}
+
 std::size_t Stream::emit(State& s) {
   const double t = std::clamp(s.time - spec_.start, 0.0, spec_.duration);
+  const bool clumps = spec_.templ >= 0;
+  const ClumpTemplate* tp =
+      clumps ? &model_->templates()[static_cast<std::size_t>(spec_.templ)] : nullptr;
   // Owed: a count or a mass; the next particle is made once it fits in what is owed.
   auto owed_next = [&] {
+    const double next_mass = clumps ? tp->mass : sphere_mass(next_radius_, density_);
     return spec_.rate > 0.0
                ? static_cast<double>(tally_.made) + 1.0 <= spec_.rate * t * (1.0 + 1e-12)
-               : tally_.mass + sphere_mass(next_radius_, density_) <= spec_.mass_rate * t;
+               : tally_.mass + next_mass <= spec_.mass_rate * t;
   };
   if (!owed_next()) return 0;
   const Box& b = spec_.region;
-  std::vector<std::uint32_t> nearby = near(s, b.lo, b.hi, spec_.size.largest());
+  double r_new = clumps ? 0.0 : spec_.size.largest();
+  if (clumps)
+    for (double r : tp->radius) r_new = std::max(r_new, r);
+  std::vector<std::uint32_t> nearby = near(s, b.lo, b.hi, r_new);
   std::size_t made = 0;
-  while (owed_next()) {
+  while (clumps && owed_next()) {
+    if (!place_clump(s, nearby)) {
+      ++tally_.blocked;
+      break;
+    }
+    ++tally_.made;
+    ++made;
+    tally_.mass += tp->mass;
+  }
+  while (!clumps && owed_next()) {
     const double r = next_radius_;
     bool placed = false;
     // Why 30 tries: a sparse region takes the first; a crowded one waits for the next step.

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/vec.h"
 #include "dem/model.h"
@@ -28,6 +29,9 @@ struct SizeDistribution {
 struct StreamSpec {
   int material = 0;
   SizeDistribution size;
+  // >= 0: the stream makes rigid clumps of this template (Model::templates) in uniformly
+  // random orientations instead of spheres (material and size then unused).
+  int templ = -1;
   Box region;              // m: new particles lie wholly inside, not touching others
   double rate = 0.0;       // particles per second (> 0), or
   double mass_rate = 0.0;  // kg/s (> 0; one of the two)
@@ -77,8 +81,12 @@ class Stream {
   const StreamSpec& spec() const { return spec_; }
 
  private:
+  // Places one clump of the template (random orientation) where it touches nothing.
+  bool place_clump(State& state, std::vector<std::uint32_t>& nearby);
+
+  const Model* model_;  // outlives the stream (the run's model)
   StreamSpec spec_;
-  double density_;
+  double density_ = 0.0;
   SplitMix rng_;
   double next_radius_;  // drawn ahead: the mass account needs the next particle's mass
   SourceTally tally_;

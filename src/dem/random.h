@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "core/vec.h"
+
 namespace tilth::dem {
 
 // splitmix64 (Steele, Lea & Flood 2014).
@@ -27,5 +29,13 @@ struct SplitMix {
     return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * std::numbers::pi * v);
   }
 };
+
+// A uniformly random rotation (Shoemake 1992, "Uniform random rotations", Graphics Gems III).
+inline Quat uniform_rotation(SplitMix& rng) {
+  const double u1 = rng.unit(), u2 = rng.unit(), u3 = rng.unit();
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const double t2 = 2.0 * std::numbers::pi * u2, t3 = 2.0 * std::numbers::pi * u3;
+  return Quat(b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3));
+}
 
 }  // namespace tilth::dem

@@ -59,14 +59,6 @@ class SphereGrid {
   std::unordered_map<long long, std::vector<std::size_t>> cells_;
 };
 
-// A uniformly random rotation (Shoemake 1992, "Uniform random rotations").
-Quat random_rotation(SplitMix& rng) {
-  const double u1 = rng.unit(), u2 = rng.unit(), u3 = rng.unit();
-  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
-  const double t2 = 2.0 * std::numbers::pi * u2, t3 = 2.0 * std::numbers::pi * u3;
-  return Quat(b * std::cos(t3), a * std::sin(t2), a * std::cos(t2), b * std::sin(t3));
-}
-
 }  // namespace
 
 StrewResult strew_clumps(const Model& model, State& s, const StrewFill& fill, double surface) {
@@ -103,7 +95,7 @@ StrewResult strew_clumps(const Model& model, State& s, const StrewFill& fill, do
     const Quat q =
         fill.lying ? Quat(Eigen::AngleAxisd(2.0 * std::numbers::pi * rng.unit(), Vec3::UnitZ()) *
                           Eigen::AngleAxisd(2.0 * std::numbers::pi * rng.unit(), Vec3::UnitX()))
-                   : random_rotation(rng);
+                   : uniform_rotation(rng);
     // Lowest centre height that puts the lowest member's bottom on the surface.
     double z = surface;
     for (std::size_t m = 0; m < t.offset.size(); ++m)

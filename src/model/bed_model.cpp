@@ -143,21 +143,6 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     in_particles[static_cast<std::size_t>(mi)] = true;
     return mi;
   };
-  for (const scene::SourceSpec& src : b.sources) {
-    dem::StreamSpec st;
-    st.material = source_material(src.material, src.material_where);
-    st.size = {src.radius, src.radius_sd};
-    st.region = {src.region[0], src.region[1]};
-    st.rate = src.rate;
-    st.mass_rate = src.mass_rate;
-    st.start = src.start;
-    st.duration = src.duration;
-    st.velocity = src.velocity;
-    st.seed = src.seed;
-    bm.streams.push_back(st);
-    source_kinds.push_back({st.material, src.radius - 3.0 * src.radius_sd});
-    fastest = std::max(fastest, src.velocity.norm());
-  }
   // Clump templates: their members are particles of the bed (pairs, stable step).
   for (const scene::TemplateSpec& t : b.templates) {
     const int mi = source_material(t.material, t.material_where);
@@ -170,10 +155,43 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     }
     source_kinds.push_back({mi, t.radius});
   }
+  auto template_index = [&](const std::string& name) {
+    for (std::size_t k = 0; k < b.templates.size(); ++k)
+      if (b.templates[k].name == name) return static_cast<int>(k);
+    return -1;
+  };
+  for (const scene::SourceSpec& src : b.sources) {
+    dem::StreamSpec st;
+    if (!src.templ.empty()) {
+      st.templ = template_index(src.templ);
+      if (st.templ < 0)
+        throw InputError(src.templ_where,
+                         fmt::format("no template '{}' in bed.templates", src.templ));
+      const dem::ClumpTemplate& t = ms.templates[static_cast<std::size_t>(st.templ)];
+      if (((src.region[1] - src.region[0]).array() < 2.0 * t.extent).any())
+        throw InputError(src.where, fmt::format("the region must be larger than one '{}' clump "
+                                                "({:g} m across) in x, y and z",
+                                                t.name, 2.0 * t.extent));
+      st.material = t.material;
+    } else {
+      st.material = source_material(src.material, src.material_where);
+    }
+    st.size = {src.radius, src.radius_sd};
+    st.region = {src.region[0], src.region[1]};
+    st.rate = src.rate;
+    st.mass_rate = src.mass_rate;
+    st.start = src.start;
+    st.duration = src.duration;
+    st.velocity = src.velocity;
+    st.seed = src.seed;
+    bm.streams.push_back(st);
+    // (A template's spheres are among the kinds already.)
+    if (st.templ < 0) source_kinds.push_back({st.material, src.radius - 3.0 * src.radius_sd});
+    fastest = std::max(fastest, src.velocity.norm());
+  }
   for (const scene::StrewSpec& st : b.strew) {
     dem::StrewFill sf;
-    for (std::size_t k = 0; k < b.templates.size(); ++k)
-      if (b.templates[k].name == st.templ) sf.templ = static_cast<int>(k);
+    sf.templ = template_index(st.templ);  // known: the parser checked it
     sf.mass_per_area = st.mass_per_area;
     const auto& fr = b.fill->region;
     sf.region = st.region ? dem::Box{(*st.region)[0], (*st.region)[1]}

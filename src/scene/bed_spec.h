@@ -93,12 +93,15 @@ struct LiquidModelSpec {
   double saturation = 0.2860;         // 1
 };
 
-// bed.sources.NAME: particles of a size distribution made in a box at a rate (a stream).
+// bed.sources.NAME: particles of a size distribution, or clumps of a template, made in a
+// box at a rate (a stream).
 struct SourceSpec {
   std::string name;
   SourceLocation where;
   std::string material;
   SourceLocation material_where;
+  std::string templ;  // a bed.templates name: clumps instead of spheres ("" = spheres)
+  SourceLocation templ_where;
   double radius = 0.0, radius_sd = 0.0;  // m, normal distribution truncated at 3 sd
   std::array<Vec3, 2> region{};          // m, lo and hi
   double rate = 0.0;                     // 1/s (or mass_rate)

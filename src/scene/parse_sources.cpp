@@ -9,12 +9,21 @@ SourceSpec read_source(const std::string& name, Reader r) {
   SourceSpec s;
   s.name = name;
   s.where = r.where();
-  s.material = r.string("material");
-  s.material_where = r.where("material");
-  s.radius = r.quantity("radius", dim::kLength, Range::positive());
-  s.radius_sd = r.quantity_or("radius_sd", dim::kLength, 0.0, Range::non_negative());
-  if (3.0 * s.radius_sd >= s.radius)
-    r.fail("radius_sd", "must be below a third of the radius (sizes are cut at 3 sd)");
+  if (r.has("template")) {
+    // Clumps: the template brings material and size (the region is checked against it
+    // when the bed is compiled).
+    for (const char* key : {"material", "radius", "radius_sd"})
+      if (r.has(key)) r.fail(key, "a stream of a template takes its material and size from it");
+    s.templ = r.string("template");
+    s.templ_where = r.where("template");
+  } else {
+    s.material = r.string("material");
+    s.material_where = r.where("material");
+    s.radius = r.quantity("radius", dim::kLength, Range::positive());
+    s.radius_sd = r.quantity_or("radius_sd", dim::kLength, 0.0, Range::non_negative());
+    if (3.0 * s.radius_sd >= s.radius)
+      r.fail("radius_sd", "must be below a third of the radius (sizes are cut at 3 sd)");
+  }
   Reader reg = r.map("region");
   s.region[0] = reg.vec3("lo", dim::kLength);
   s.region[1] = reg.vec3("hi", dim::kLength);

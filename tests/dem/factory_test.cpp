@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "dem/clump_motion.h"
 #include "dem/factory.h"
 #include "dem/step.h"
 
@@ -64,6 +65,49 @@ TEST(Factory, StreamMakesRateTimesDurationWithinOneParticle) {
   EXPECT_NEAR(mean, 1.85e-3, 4.0 * 0.025e-3 / std::sqrt(n));
   EXPECT_NEAR(sd, 0.025e-3, 0.15 * 0.025e-3);
   for (std::size_t i = 0; i < s.n; ++i) EXPECT_NEAR(s.radius[i], 1.85e-3, 3.0 * 0.025e-3 + 1e-15);
+}
+
+// SPEC M4: chopped stalk made by a factory box as rigid clumps (the 7 mm x 126 mm stalk as
+// 18 touching spheres), by mass: 0.2 kg/s for 0.5 s, falling out of the box.
+TEST(Factory, ClumpStreamMakesItsMassInRandomOrientations) {
+  ModelSpec spec = source_spec(1e-4);
+  spec.gravity = Vec3(0, 0, -9.81);
+  spec.templates.push_back(make_line_template("stalk", 18, 3.5e-3, 0.126, 800.0, 0));
+  const Model model(spec);
+  const double m = model.templates()[0].mass;
+  StreamSpec fs;
+  fs.templ = 0;
+  fs.region = {Vec3(0, 0, 0), Vec3(0.3, 0.3, 0.3)};
+  fs.mass_rate = 0.2;
+  fs.duration = 0.5;
+  fs.velocity = Vec3(0, 0, -2.2);
+  Stream stream(model, fs);
+  State s;
+  double worst = 0.0;
+  while (s.time < 0.7) {
+    stream.emit(s);
+    const double owed = 0.2 * std::clamp(s.time, 0.0, 0.5);
+    worst = std::max(worst, std::abs(stream.tally().mass - owed) / m);
+    ASSERT_LE(stream.tally().mass, owed + 1e-12) << "made ahead at " << s.time;
+    step(model, s);
+  }
+  const std::size_t made = stream.tally().made;
+  EXPECT_EQ(made, static_cast<std::size_t>(std::floor(0.1 / m + 1e-9)));
+  EXPECT_LT(worst, 1.0);
+  EXPECT_EQ(s.clumps.size(), made);
+  EXPECT_EQ(s.n, 18 * made);
+  EXPECT_NEAR(stream.tally().mass, static_cast<double>(made) * m, 1e-12);
+  // Uniform orientations: |cos| of the long axis to z has mean 1/2 (sd 1/sqrt(12)).
+  double mean_cos = 0.0;
+  for (std::size_t c = 0; c < made; ++c)
+    mean_cos += std::abs((s.clumps.q[c] * Vec3::UnitX()).z()) / static_cast<double>(made);
+  EXPECT_NEAR(mean_cos, 0.5, 4.0 / std::sqrt(12.0 * static_cast<double>(made)));
+  // Nothing was made touching anything: the falling clumps never overlapped much.
+  EXPECT_LT(s.max_overlap_fraction, 0.05);
+  std::printf("clump stream: %zu stalks (%.4f kg of 0.1 owed), worst lag %.3f stalks, mean "
+              "|cos| %.3f, %llu blocked steps\n",
+              made, stream.tally().mass, worst, mean_cos,
+              static_cast<unsigned long long>(stream.tally().blocked));
 }
 
 TEST(Factory, StreamByMassKeepsItsAccountWithinOneParticle) {
