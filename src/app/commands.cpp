@@ -150,7 +150,9 @@ void print_bed(const model::BedModel& b) {
         (sf.region.hi.x() - sf.region.lo.x()) * (sf.region.hi.y() - sf.region.lo.y());
     fmt::print("  strew   '{}' at {:g} kg/m^2 on {:g} m^2: {} clumps, {}\n", t.name,
                sf.mass_per_area, area, std::llround(sf.mass_per_area * area / t.mass),
-               sf.lying ? "lying at random headings" : "random orientations");
+               sf.orientation == dem::StrewFill::Orientation::kLying ? "lying at random headings"
+               : sf.orientation == dem::StrewFill::Orientation::kUpright ? "upright (not settled)"
+                                                                         : "random orientations");
   }
   if (s.tube) {
     const dem::TubeFill t = model::tube_fill(b);

@@ -128,9 +128,12 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
     sr.kinetic_energy = again.kinetic_energy;
   }
   if (!bed.strews.empty()) {
-    // Clumps are laid on the settled (and adjusted) soil, then settle with it.
+    // Clumps are laid on the settled (and adjusted) soil, then settle with it; standing
+    // stubble comes last and is not settled (it would fall: bonds are to hold it).
     const double surface = surface_height(*state);
+    const auto upright = dem::StrewFill::Orientation::kUpright;
     for (const dem::StrewFill& sf : bed.strews) {
+      if (sf.orientation == upright) continue;
       const dem::StrewResult res = dem::strew_clumps(model, *state, sf, surface);
       r.clump_area += res.area;
     }
@@ -141,6 +144,9 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
     r.settle_time += static_cast<double>(again.steps) * model.dt();
     sr.settled = again.settled;
     sr.kinetic_energy = again.kinetic_energy;
+    for (const dem::StrewFill& sf : bed.strews)
+      if (sf.orientation == upright)
+        r.clump_area += dem::strew_clumps(model, *state, sf, surface_height(*state)).area;
   }
   r.settled = sr.settled;
   r.kinetic_energy = sr.kinetic_energy;

@@ -226,9 +226,15 @@ void Simulation::form_bonds_when_due() {
   // Why half a step: the formation time is met by the step nearest to it.
   if (bonds_formed_ || bed_->time + 0.5 * model_.bed->dem->dt() < bm.at) return;
   const auto material = static_cast<std::uint16_t>(bm.material);
+  const int cross = bm.cross;
+  // Particles of `cross` bond to those of `material`, never to each other.
   dem::form_bonds(
-      *bed_, *bonds_, bm.params, [&](std::size_t i) { return bed_->material[i] == material; },
-      bm.max_gap);
+      *bed_, *bonds_, bm.params,
+      [&](std::size_t i) { return bed_->material[i] == material || bed_->material[i] == cross; },
+      bm.max_gap,
+      [&](std::size_t i, std::size_t j) {
+        return bed_->material[i] == material || bed_->material[j] == material;
+      });
   // A dt the bonds make unstable is refused now, with the numbers (dem/bond_timestep.h).
   const scene::BedSpec& spec = model_.bed->spec;
   dem::check_bond_time_step(*model_.bed->dem, *bed_, *bonds_,

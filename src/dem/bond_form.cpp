@@ -25,7 +25,8 @@ std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
 }  // namespace
 
 std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
-                       const std::function<bool(std::size_t)>& select, double max_gap) {
+                       const std::function<bool(std::size_t)>& select, double max_gap,
+                       const std::function<bool(std::size_t, std::size_t)>& accept) {
   // Programming error rather than bad input: scenes validate these with line:column.
   if (!(p.normal_stiffness > 0 && p.shear_stiffness > 0 && p.radius > 0 && p.normal_strength > 0 &&
         p.shear_strength > 0 && p.damping >= 0))
@@ -85,6 +86,8 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
             const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], dz = s.z[j] - s.z[i];
             const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - s.radius[i] - s.radius[j];
             if (!(gap < max_gap)) continue;
+            if (s.is_member(i) && s.is_member(j) && s.body[i] == s.body[j]) continue;
+            if (accept && !accept(i, j)) continue;
             const std::uint64_t pk = pair_key(s.id[i], s.id[j]);
             if (std::binary_search(existing.begin(), existing.end(), pk)) continue;
             found.push_back({pk, {i, j}});

@@ -48,12 +48,14 @@ struct Bonds {
   std::size_t find(std::uint32_t a, std::uint32_t b) const;
 };
 
-// Bonds every pair of particles i, j with select(i) and select(j) whose surface gap
-// |x_j - x_i| - r_i - r_j is below max_gap (m; overlapping pairs included), with the
-// parameters p; pairs bonded already are skipped. Cell grid of edge 2 r_max + max_gap over
-// the selected particles (O(n log n)). Returns the number of bonds made.
+// Bonds every pair of particles i, j with select(i) and select(j) (and accept(i, j), when
+// given) whose surface gap |x_j - x_i| - r_i - r_j is below max_gap (m; overlapping pairs
+// included), with the parameters p; pairs bonded already and members of one clump (one
+// rigid body) are skipped. Cell grid of edge 2 r_max + max_gap over the selected particles
+// (O(n log n)). Returns the number of bonds made.
 std::size_t form_bonds(const State& state, Bonds& bonds, const BondParams& p,
-                       const std::function<bool(std::size_t)>& select, double max_gap);
+                       const std::function<bool(std::size_t)>& select, double max_gap,
+                       const std::function<bool(std::size_t, std::size_t)>& accept = {});
 
 // One step of every bond (ParallelBond::update) from the positions and half-step velocities
 // now in the state, breaking those past their strength, and adds the loads to State::f*,

@@ -91,15 +91,28 @@ StrewResult strew_clumps(const Model& model, State& s, const StrewFill& fill, do
     const double x = lo.x() + e + rng.unit() * (hi.x() - lo.x() - 2.0 * e);
     const double y = lo.y() + e + rng.unit() * (hi.y() - lo.y() - 2.0 * e);
     // Lying: body x (the long axis of a line template) horizontal at a random heading,
-    // with a random roll about it.
-    const Quat q =
-        fill.lying ? Quat(Eigen::AngleAxisd(2.0 * std::numbers::pi * rng.unit(), Vec3::UnitZ()) *
-                          Eigen::AngleAxisd(2.0 * std::numbers::pi * rng.unit(), Vec3::UnitX()))
-                   : uniform_rotation(rng);
-    // Lowest centre height that puts the lowest member's bottom on the surface.
-    double z = surface;
+    // with a random roll about it. Upright: body x turned onto world z (-90 deg about y),
+    // at a random heading. (Draws in sequence: the same stream on every compiler.)
+    Quat q;
+    if (fill.orientation == StrewFill::Orientation::kRandom) {
+      q = uniform_rotation(rng);
+    } else {
+      const double heading = 2.0 * std::numbers::pi * rng.unit();
+      const double roll = 2.0 * std::numbers::pi * rng.unit();
+      q = fill.orientation == StrewFill::Orientation::kLying
+              ? Quat(Eigen::AngleAxisd(heading, Vec3::UnitZ()) *
+                     Eigen::AngleAxisd(roll, Vec3::UnitX()))
+              : Quat(Eigen::AngleAxisd(heading, Vec3::UnitZ()) *
+                     Eigen::AngleAxisd(-0.5 * std::numbers::pi, Vec3::UnitY()));
+    }
+    // Lowest centre height that puts the lowest member's bottom on the surface; stubble
+    // starts a sphere radius lower, so it ends up in a dip, touching the soil it is to be
+    // bonded to (the surface is the 99th percentile of the tops: most lie below it).
+    const double base =
+        surface - (fill.orientation == StrewFill::Orientation::kUpright ? r_max : 0.0);
+    double z = base;
     for (std::size_t m = 0; m < t.offset.size(); ++m)
-      z = std::max(z, surface - (q * t.offset[m]).z() + t.radius[m]);
+      z = std::max(z, base - (q * t.offset[m]).z() + t.radius[m]);
     for (;; z += step) {
       if (z > ceiling)
         throw InputError({}, fmt::format("strew: no room for {} '{}' clumps on {:.4g} m^2 "

@@ -15,7 +15,10 @@ struct StrewFill {
   int templ = 0;               // index into Model::templates()
   double mass_per_area = 0.0;  // kg/m^2 of the region's x-y area
   Box region;                  // m, clumps lie inside its x-y extent (z ignored)
-  bool lying = true;           // long body axis horizontal, random heading; false: uniform random
+  // Long body axis (x) horizontal at a random heading; vertical (standing stubble, placed
+  // on the surface and not settled: bonds hold it); or uniformly random.
+  enum class Orientation : std::uint8_t { kLying, kUpright, kRandom };
+  Orientation orientation = Orientation::kLying;
   std::uint64_t seed = 1;
 };
 
@@ -27,8 +30,8 @@ struct StrewResult {
 
 // Adds round(mass_per_area * area / template mass) clumps above `surface` (m): random x-y
 // (the whole clump inside the region), random orientation, each lowered onto the surface
-// and raised in steps of a quarter of its smallest radius until it overlaps no particle
-// already there. Throws tilth::InputError when the region is smaller than one clump or
+// (upright ones a sphere radius below it) and raised in steps of a quarter of its smallest
+// radius until it overlaps no particle already there. Throws tilth::InputError when the region is smaller than one clump or
 // cannot hold them within 20 template sizes above the surface.
 StrewResult strew_clumps(const Model& model, State& state, const StrewFill& fill, double surface);
 

@@ -200,7 +200,9 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     if ((sf.region.lo.head<2>().array() < b.bin_lo.head<2>().array()).any() ||
         (sf.region.hi.head<2>().array() > b.bin_hi.head<2>().array()).any())
       throw InputError(st.where, "bed.strew: the region must lie inside the bin");
-    sf.lying = st.orientation == "lying";
+    sf.orientation = st.orientation == "lying"     ? dem::StrewFill::Orientation::kLying
+                     : st.orientation == "upright" ? dem::StrewFill::Orientation::kUpright
+                                                   : dem::StrewFill::Orientation::kRandom;
     sf.seed = st.seed;
     bm.strews.push_back(sf);
   }
@@ -221,6 +223,15 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
                        fmt::format("bed.bonds joins particles of '{}', but no particle of the bed "
                                    "is made of it (the fill, tube or a source makes particles)",
                                    bs->material));
+    if (!bs->cross.empty()) {
+      bond.cross = material_or_fail(b, bs->cross, bs->cross_where);
+      if (!in_particles[static_cast<std::size_t>(bond.cross)] || bond.cross == wall ||
+          bond.cross == bond.material)
+        throw InputError(bs->cross_where,
+                         fmt::format("bed.bonds.cross: '{}' must be another material of the "
+                                     "bed's particles",
+                                     bs->cross));
+    }
     bond.params.normal_stiffness = bs->normal_stiffness;
     bond.params.shear_stiffness = bs->shear_stiffness;
     bond.params.normal_strength = bs->normal_strength;

@@ -25,6 +25,7 @@ namespace tilth::model {
 struct BondModel {
   dem::BondParams params;
   int material = -1;     // index into dem->materials(): particles of it are bonded
+  int cross = -1;        // and particles of this one to them (not to each other); -1: none
   double max_gap = 0.0;  // m, surface gap below which a pair is bonded
   double at = 0.0;       // s, when the bonds form
 };

@@ -70,6 +70,8 @@ struct BondsSpec {
   SourceLocation where;
   std::string material;  // particles of this material are bonded to each other
   SourceLocation material_where;
+  std::string cross;  // particles of this material are bonded to those of `material` (M2 stubble)
+  SourceLocation cross_where;
   double normal_stiffness = 0.0;  // N/m^3, k_n
   double shear_stiffness = 0.0;   // N/m^3, k_t
   double radius = 0.0;            // m, R_B
@@ -133,7 +135,7 @@ struct StrewSpec {
   SourceLocation templ_where;
   double mass_per_area = 0.0;                 // kg/m^2 of the region's floor area
   std::optional<std::array<Vec3, 2>> region;  // m, x-y area (z ignored); default the fill's
-  std::string orientation = "lying";          // or "random" (uniform over all rotations)
+  std::string orientation = "lying";          // "upright" (stubble), "random" (uniform)
   std::uint64_t seed = 1;
 };
 

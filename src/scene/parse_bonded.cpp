@@ -36,6 +36,10 @@ BondsSpec read_bonds(Reader r) {
   b.where = r.where();
   b.material = r.string("material");
   b.material_where = r.where("material");
+  if (r.has("cross")) {
+    b.cross = r.string("cross");
+    b.cross_where = r.where("cross");
+  }
   b.normal_stiffness = r.quantity("normal_stiffness", dim::kStiffnessPerArea, Range::positive());
   b.shear_stiffness = r.quantity("shear_stiffness", dim::kStiffnessPerArea, Range::positive());
   b.radius = r.quantity("radius", dim::kLength, Range::positive());

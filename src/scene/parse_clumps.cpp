@@ -38,7 +38,7 @@ StrewSpec read_strew(const std::string& name, Reader r) {
     reg->finish();
     s.region = std::array<Vec3, 2>{lo, hi};
   }
-  s.orientation = r.choice("orientation", {"lying", "random"}, s.orientation);
+  s.orientation = r.choice("orientation", {"lying", "upright", "random"}, s.orientation);
   s.seed = static_cast<std::uint64_t>(r.integer_or("seed", 1, 0, 2147483647));
   r.finish();
   return s;

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "couple/bed_source.h"
 #include "couple/frame_probe.h"
+#include "couple/simulation.h"
 #include "dem/step.h"
 #include "support/scene_fixture.h"
 
@@ -115,6 +116,85 @@ TEST(Strew, StrawLiesAtRestOnTheSoilAtTheMassPerAreaAsked) {
   EXPECT_EQ(soil + straw, loaded->n);
 }
 
+// SPEC M2 standing stubble: straw of 11 spheres of 6 mm (132 mm) strewn upright and bonded
+// to the top soil (bed.bonds cross: straw). Each stalk is then knocked over at 3 rad/s:
+// bonded, it springs back upright; with bed.bonds removed, it falls.
+std::string stubble_scene() {
+  return straw_scene(R"(    stubble: {material: straw, spheres: 11, radius: 6 mm, length: 132 mm}
+  strew:
+    stubble: {template: stubble, mass_per_area: 0.2 kg/m^2, orientation: upright, seed: 5}
+  bonds:
+    material: soil
+    cross: straw
+    normal_stiffness: 1.723e8 N/m^3
+    shear_stiffness: 9.075e7 N/m^3
+    normal_strength: 221.5 kPa
+    shear_strength: 221.5 kPa
+    radius: 4 mm
+    max_gap: 2 mm
+    at: 0 s)");
+}
+
+// Largest tilt from vertical of the stubble (deg) after the knock and 0.3 s.
+// `rooted`: stalks bonded to the soil by at least one bond.
+double tilt_after_knock(const model::Model& m, std::size_t& stalks, std::size_t& rooted) {
+  couple::BedReport report;
+  couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+  sim.advance(0.01);  // the bonds form at t = 0
+  dem::State& bed = sim.bed();
+  const auto& t = m.bed->dem->templates();
+  stalks = 0;
+  for (std::size_t c = 0; c < bed.clumps.size(); ++c) {
+    if (t[bed.clumps.templ[c]].name != "stubble") continue;
+    ++stalks;
+    // Angular momentum of a 3 rad/s spin about a horizontal axis through the centre.
+    const Mat3 R = bed.clumps.q[c].toRotationMatrix();
+    bed.clumps.L[c] = R * bed.clumps.inertia[c].cwiseProduct(R.transpose() * Vec3(3.0, 0, 0));
+  }
+  rooted = 0;
+  if (const dem::Bonds* b = sim.bonds()) {
+    std::vector<std::uint32_t> body_of_id(bed.next_id, dem::kNone);
+    for (std::size_t i = 0; i < bed.n; ++i)
+      if (bed.is_member(i)) body_of_id[bed.id[i]] = bed.body[i];
+    std::vector<std::uint8_t> bonded(bed.clumps.next_id, 0);
+    for (std::size_t k = 0; k < b->size(); ++k)
+      for (std::uint32_t id : {b->id_a[k], b->id_b[k]})
+        if (body_of_id[id] != dem::kNone) bonded[body_of_id[id]] = 1;
+    for (std::uint8_t r : bonded) rooted += r;
+  }
+  sim.advance(0.3);
+  double worst = 0.0;
+  for (std::size_t c = 0; c < bed.clumps.size(); ++c) {
+    if (t[bed.clumps.templ[c]].name != "stubble") continue;
+    const double up = (bed.clumps.q[c] * Vec3::UnitX()).z();
+    worst = std::max(worst, std::acos(std::min(1.0, std::abs(up))) * 180.0 / 3.14159265358979);
+  }
+  return worst;
+}
+
+TEST(Strew, BondedStubbleStandsUprightUnbondedFalls) {
+  TempDir dir;
+  const std::string text = stubble_scene();
+  // 6 mm spheres of the M1 straw material need a shorter step than 10 mm ones.
+  model::Model m = testing::compile_scene(dir.write("stubble.yaml", text), {{"bed.dt", "6e-5 s"}});
+  std::size_t stalks = 0, rooted = 0;
+  const double bonded = tilt_after_knock(m, stalks, rooted);
+  // 0.2 kg/m^2 on 0.2 m^2 of 6.4 g stalks (11 spheres of 6 mm at 640 kg/m^3).
+  EXPECT_EQ(stalks, static_cast<std::size_t>(std::llround(0.04 / m.bed->dem->templates()[1].mass)));
+  EXPECT_EQ(rooted, stalks);
+  EXPECT_LT(bonded, 15.0);
+  model::Model loose = testing::compile_scene(dir.write("loose.yaml", text),
+                                              {{"bed.dt", "6e-5 s"}, {"bed.bonds", "~"}});
+  std::size_t stalks2 = 0, rooted2 = 0;
+  const double unbonded = tilt_after_knock(loose, stalks2, rooted2);
+  EXPECT_EQ(rooted2, 0u);
+  EXPECT_GT(unbonded, 45.0);
+  fmt::print(
+      "stubble: {} stalks, {} rooted; largest tilt 0.3 s after a 3 rad/s knock: bonded {:.2f} "
+      "deg, unbonded {:.1f} deg\n",
+      stalks, rooted, bonded, unbonded);
+}
+
 TEST(Strew, SceneErrorsPointAtTheirKeys) {
   TempDir dir;
   auto error_line = [&](const std::string& strew) {
@@ -128,7 +208,7 @@ TEST(Strew, SceneErrorsPointAtTheirKeys) {
   EXPECT_EQ(error_line("  strew:\n    s: {template: hay, mass_per_area: 1 kg/m^2}\n"), 20);
   EXPECT_EQ(error_line("  strew:\n    s: {template: straw, mass_per_area: 1 kg/m^3}\n"), 20);
   EXPECT_EQ(error_line("  strew:\n    s: {template: straw, mass_per_area: 1 kg/m^2, "
-                       "orientation: upright}\n"),
+                       "orientation: standing}\n"),
             20);
   // A template shorter than its sphere.
   const std::string short_straw =
