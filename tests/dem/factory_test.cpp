@@ -104,10 +104,11 @@ TEST(Factory, ClumpStreamMakesItsMassInRandomOrientations) {
   EXPECT_NEAR(mean_cos, 0.5, 4.0 / std::sqrt(12.0 * static_cast<double>(made)));
   // Nothing was made touching anything: the falling clumps never overlapped much.
   EXPECT_LT(s.max_overlap_fraction, 0.05);
-  std::printf("clump stream: %zu stalks (%.4f kg of 0.1 owed), worst lag %.3f stalks, mean "
-              "|cos| %.3f, %llu blocked steps\n",
-              made, stream.tally().mass, worst, mean_cos,
-              static_cast<unsigned long long>(stream.tally().blocked));
+  std::printf(
+      "clump stream: %zu stalks (%.4f kg of 0.1 owed), worst lag %.3f stalks, mean "
+      "|cos| %.3f, %llu blocked steps\n",
+      made, stream.tally().mass, worst, mean_cos,
+      static_cast<unsigned long long>(stream.tally().blocked));
 }
 
 TEST(Factory, StreamByMassKeepsItsAccountWithinOneParticle) {
