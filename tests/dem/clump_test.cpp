@@ -150,7 +150,6 @@ TEST(ClumpMotion, TumblingAsymmetricBodyKeepsEnergyAndAngularMomentum) {
       "ell", {Vec3(0, 0, 0), Vec3(0.03, 0, 0), Vec3(0, 0.05, 0)}, {0.01, 0.01, 0.01}, kRho, 0);
   const Model model(spec);
   State s;
-  const Mat3 axes = model.templates()[0].axes;
   add_clump(model, s, 0, Vec3::Zero(), Quat::Identity(), Vec3::Zero(),
             Vec3(0.1, 30.0, 0.1));  // body frame = world at t = 0
   const Vec3 L0 = s.clumps.L[0];
@@ -162,7 +161,6 @@ TEST(ClumpMotion, TumblingAsymmetricBodyKeepsEnergyAndAngularMomentum) {
     worst = std::max(worst, std::abs(s.kinetic_energy() / e0 - 1.0));
     w_min = std::min(w_min, std::abs(body_omega(s, 0).y()));
   }
-  (void)axes;
   // It did tumble: the spin about the intermediate axis reversed (passed near zero).
   EXPECT_LT(w_min, 10.0);
   EXPECT_LT(worst, 1e-5) << "energy drift";
