@@ -56,6 +56,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/meshgen/CMakeLists.txt AND NOT meshgen IN_LIST TILTH_SKIP_MODULES)
   add_subdirectory(tools/meshgen)
 endif()
+# Study programs (tools/studies): measured trades, built with the rest.
+add_subdirectory(tools/studies)
 if(TILTH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(tools/bench)

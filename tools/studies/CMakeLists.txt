@@ -1,0 +1,3 @@
+# Study programs: measure a trade (accuracy against speed) and print it; never tests.
+add_executable(straw_dt straw_dt/straw_dt.cpp)
+target_link_libraries(straw_dt PRIVATE tilth_dem tilth_warnings)
