@@ -58,14 +58,17 @@ void collect_clump_loads(State& s) {
   Clumps& cl = s.clumps;
   cl.map.refresh(s);
   const auto nc = static_cast<std::ptrdiff_t>(cl.size());
+  const bool wet = !s.liquid.empty();
   // Each clump sums its own members in member order: the same sums on any thread count.
 #pragma omp parallel for schedule(static) if (nc >= kParallelClumps)
   for (std::ptrdiff_t cc = 0; cc < nc; ++cc) {
     const auto c = static_cast<std::size_t>(cc);
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    double m = 0.0;
     for (std::size_t k = 0; k < cl.members[c]; ++k) {
       const std::uint32_t i = member(cl, c, k);
       assert(i != kNone);
+      m += s.mass[i];
       const Vec3 fi(s.fx[i], s.fy[i], s.fz[i]);
       const Vec3 r = Vec3(s.x[i], s.y[i], s.z[i]) - cl.x[c];
       f += fi;
@@ -73,6 +76,13 @@ void collect_clump_loads(State& s) {
     }
     cl.f[c] = f;
     cl.t[c] = t;
+    // Liquid soaked up by the members makes the clump heavier: its mass follows theirs,
+    // its moments scale with it (as if wetted evenly), its velocity and L stay (the
+    // absorbed liquid has come to rest on it through the contact first).
+    if (wet && m != cl.mass[c]) {
+      cl.inertia[c] *= m / cl.mass[c];
+      cl.mass[c] = m;
+    }
   }
 }
 

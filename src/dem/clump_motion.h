@@ -22,7 +22,8 @@ std::uint32_t add_clump(const Model& model, State& s, int templ, const Vec3& x, 
                         const Vec3& v = Vec3::Zero(), const Vec3& omega = Vec3::Zero());
 
 // Sums each clump's member loads onto it: F = sum f_m, T = sum (x_m - X) x f_m + t_m
-// (Clumps::f, t). Call while State::f, t hold the loads of the step.
+// (Clumps::f, t). Call while State::f, t hold the loads of the step. With liquid, the
+// clump's mass becomes its members' (which absorb liquid) and its moments scale with it.
 void collect_clump_loads(State& s);
 
 // The clumps' part of a kick (and drift): v += kick (F/M + g), L += kick T; with dt > 0,

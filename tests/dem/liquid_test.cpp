@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "dem/bed.h"
+#include "dem/clump_motion.h"
 #include "dem/liquid.h"
 #include "dem/step.h"
 
@@ -225,6 +226,50 @@ TEST(Liquid, LongMixingRunConservesLiquidMass) {
     if (s.material[i] == 0) {
       EXPECT_LE(content(s, i), 0.286 * (1.0 + 1e-14));
     }
+}
+
+// Rods (rigid clumps of five soil spheres) lying on the soil under the rain: their members
+// soak up liquid like any solid, the total stays exact, and each rod's mass follows its
+// members'.
+TEST(Liquid, ClumpsSoakUpLiquidAndKeepTheAccount) {
+  ModelSpec spec = wet_spec(0.05);
+  spec.templates.push_back(make_line_template("rod", 5, 0.01, 0.1, 2300.0, 0));
+  const Model model(spec);
+  State s;
+  LatticeFill soil;
+  soil.region = {Vec3(0, 0, 0), Vec3(0.2, 0.2, 0.05)};
+  fill_lattice(s, soil);
+  for (int k = 0; k < 6; ++k)
+    add_clump(model, s, 0, Vec3(0.1, 0.02 + 0.03 * k, 0.07), Quat::Identity());
+  LatticeFill rain = soil;
+  rain.region = {Vec3(0, 0, 0.10), Vec3(0.2, 0.2, 0.16)};
+  rain.radius = 0.005;
+  rain.density = 1000.0;
+  rain.material = 1;
+  rain.seed = 2;
+  fill_lattice(s, rain);
+  init_liquid(model, s);
+  const double total0 = liquid_totals(model, s).total();
+  const double rod0 = s.clumps.mass[0];
+  for (int k = 0; k < 20; ++k) {
+    advance(model, s, 200);
+    EXPECT_NEAR(liquid_totals(model, s).total(), total0, 1e-13 * total0) << "t = " << s.time;
+  }
+  ASSERT_EQ(s.clumps.size(), 6u);
+  double gained = 0.0;
+  for (std::size_t c = 0; c < 6; ++c) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < s.n; ++i)
+      if (s.is_member(i) && s.body[i] == s.clumps.id[c]) {
+        m += s.mass[i];
+        EXPECT_LE(content(s, i), 0.286 * (1.0 + 1e-14));
+      }
+    EXPECT_NEAR(s.clumps.mass[c], m, 1e-15);
+    gained = std::max(gained, s.clumps.mass[c] / rod0 - 1.0);
+  }
+  EXPECT_GT(gained, 0.01);  // the rain reached the rods
+  std::printf("rods under rain: %llu droplets spent, wettest rod %.2f %% heavier\n",
+              static_cast<unsigned long long>(s.spent), 100.0 * gained);
 }
 
 TEST(Liquid, ResultsDoNotDependOnTheThreadCount) {
