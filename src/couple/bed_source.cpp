@@ -130,13 +130,18 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
   if (!bed.strews.empty()) {
     // Clumps are laid on the settled (and adjusted) soil, then settle with it; standing
     // stubble comes last and is not settled (it would fall: bonds are to hold it).
-    const double surface = surface_height(*state);
     const auto upright = dem::StrewFill::Orientation::kUpright;
-    for (const dem::StrewFill& sf : bed.strews) {
-      if (sf.orientation == upright) continue;
-      const dem::StrewResult res = dem::strew_clumps(model, *state, sf, surface);
-      r.clump_area += res.area;
-    }
+    // Strew k of the scene (bed.strew, same order); a failure points at its entry.
+    auto strew = [&](std::size_t k, double surface) {
+      try {
+        r.clump_area += dem::strew_clumps(model, *state, bed.strews[k], surface).area;
+      } catch (const InputError& e) {
+        throw InputError(b.strew[k].where, e.message());
+      }
+    };
+    const double surface = surface_height(*state);
+    for (std::size_t k = 0; k < bed.strews.size(); ++k)
+      if (bed.strews[k].orientation != upright) strew(k, surface);
     if (progress)
       progress(fmt::format("bed: {} clumps strewn on {:.4g} m^2; settling", state->clumps.size(),
                            r.clump_area));
@@ -144,9 +149,8 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
     r.settle_time += static_cast<double>(again.steps) * model.dt();
     sr.settled = again.settled;
     sr.kinetic_energy = again.kinetic_energy;
-    for (const dem::StrewFill& sf : bed.strews)
-      if (sf.orientation == upright)
-        r.clump_area += dem::strew_clumps(model, *state, sf, surface_height(*state)).area;
+    for (std::size_t k = 0; k < bed.strews.size(); ++k)
+      if (bed.strews[k].orientation == upright) strew(k, surface_height(*state));
   }
   r.settled = sr.settled;
   r.kinetic_energy = sr.kinetic_energy;

@@ -85,7 +85,8 @@ StrewResult strew_clumps(const Model& model, State& s, const StrewFill& fill, do
       grid.add(Vec3(s.x[i], s.y[i], s.z[i]), s.radius[i]);
   SplitMix rng{fill.seed};
   const double step = 0.25 * r_min;
-  const double ceiling = surface + 40.0 * e;
+  // Not beyond 20 clump sizes, nor out of the domain (a clump there would be removed).
+  const double ceiling = std::min(surface + 40.0 * e, model.domain().hi.z() - e);
   std::vector<Vec3> at(t.offset.size());
   for (std::size_t k = 0; k < count; ++k) {
     const double x = lo.x() + e + rng.unit() * (hi.x() - lo.x() - 2.0 * e);

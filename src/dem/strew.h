@@ -32,7 +32,8 @@ struct StrewResult {
 // (the whole clump inside the region), random orientation, each lowered onto the surface
 // (upright ones a sphere radius below it) and raised in steps of a quarter of its smallest
 // radius until it overlaps no particle already there. Throws tilth::InputError when the region is
-// smaller than one clump or cannot hold them within 20 template sizes above the surface.
+// smaller than one clump or cannot hold them within 20 template sizes above the surface
+// (and inside the domain).
 StrewResult strew_clumps(const Model& model, State& state, const StrewFill& fill, double surface);
 
 }  // namespace tilth::dem
