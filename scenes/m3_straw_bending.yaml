@@ -7,9 +7,14 @@
 # 3.03 N at 10x the SPEC rate, 3.05 N at 30x, 3.17 N at 100x (docs/bonds.md, "The M3
 # bending test"). For studies run the nose at 30x (9000 mm/min, ~9 min on one core): its
 # peak is within 0.7 % of 10x; 100x is 4.6 % off. The full rate (3.2 s simulated, 6.4e6
-# steps, about 2 h on one core) is the reference and has not been run yet.
+# steps, about 2 h on one core) is the reference and has not been run yet. Density scaling
+# (bed.density_scale s, gravity on the bed / s) at the SPEC rate is the unscaled straw at
+# sqrt(s) x the rate, step for step: s = 900 with dt 1.5e-5 s gives the 30x figures at the
+# same cost, keeping the real rate and clock (s = 1e4: the 100x ones, 4.6 % off).
 #   tilth check scenes/m3_straw_bending.yaml                      (cost of the full-rate run)
 #   tilth run scenes/m3_straw_bending.yaml --set nose_speed=9000mm/min --threads 1   (30x)
+#   tilth run scenes/m3_straw_bending.yaml --set bed.density_scale=900 --set bed.dt=1.5e-5s
+#     --threads 1                                                 (the same, at the real rate)
 tilth: 1
 name: m3_straw_bending
 

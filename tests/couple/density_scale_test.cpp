@@ -101,7 +101,7 @@ TEST(DensityScale, ScaledBeamAtTenthTheSpeedBendsLikeTheUnscaledOne) {
   fmt::print("small beam: peak {:.6g} N; scaled vs unscaled: force {:.3g} N, travel {:.3g} m\n",
              peak, worst, worst_travel);
   EXPECT_GT(peak, 0.01) << "the nose bears on the beam";
-  EXPECT_LT(worst, 1e-3 * peak);
+  EXPECT_LT(worst, 1e-6 * peak) << "the same motion, up to round-off";
 }
 
 }  // namespace
