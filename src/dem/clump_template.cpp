@@ -151,8 +151,9 @@ ClumpTemplate make_clump_template(const std::string& name, const std::vector<Vec
   const MassProperties p =
       t.overlapping ? sphere_union(local, radii, density) : separate_spheres(local, radii, density);
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(p.inertia);
-  t.axes = eig.eigenvectors();
-  if (t.axes.determinant() < 0.0) t.axes.col(2) = -t.axes.col(2);
+  // Body frame: the principal axes, made right-handed.
+  Mat3 axes = eig.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
   t.inertia = eig.eigenvalues();
   t.mass = p.mass;
   t.centre = p.centre + mean;
@@ -161,7 +162,7 @@ ClumpTemplate make_clump_template(const std::string& name, const std::vector<Vec
   double volume = 0.0;
   for (double r : radii) volume += sphere_volume(r);
   for (std::size_t k = 0; k < local.size(); ++k) {
-    t.offset.push_back(t.axes.transpose() * (local[k] - p.centre));
+    t.offset.push_back(axes.transpose() * (local[k] - p.centre));
     t.share.push_back(t.mass * sphere_volume(radii[k]) / volume);
     t.extent = std::max(t.extent, t.offset.back().norm() + radii[k]);
   }

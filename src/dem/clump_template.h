@@ -19,10 +19,8 @@ struct ClumpTemplate {
   double mass = 0.0;            // kg
   Vec3 inertia = Vec3::Zero();  // kg m^2, principal moments, ascending
   double extent = 0.0;          // m, largest |offset| + radius (bounding sphere about the COM)
-  // Where the body frame sits in the frame the spheres were given in (centre of mass and
-  // principal axes): a member's given position is centre + axes * offset.
+  // m, the centre of mass in the frame the spheres were given in (the body frame's origin).
   Vec3 centre = Vec3::Zero();
-  Mat3 axes = Mat3::Identity();
   bool overlapping = false;  // some members overlap: mass and inertia by integration
 };
 
