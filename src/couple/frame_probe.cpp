@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "dem/id_map.h"
+
 namespace tilth::couple {
 
 namespace {
@@ -44,11 +46,11 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
     std::fill(scalar_.begin(), scalar_.end(), 0.0);
     double most = 1.0;
     if (bonds) {
-      std::vector<std::uint32_t> index(bed.next_id, dem::kNone);
-      for (std::size_t i = 0; i < n; ++i) index[bed.id[i]] = static_cast<std::uint32_t>(i);
+      dem::IdIndexMap index;
+      index.refresh(bed);
       for (std::size_t k = 0; k < bonds->size(); ++k)
         for (std::uint32_t id : {bonds->id_a[k], bonds->id_b[k]})
-          if (id < index.size() && index[id] != dem::kNone) scalar_[index[id]] += 1.0;
+          if (index[id] != dem::kNone) scalar_[index[id]] += 1.0;
       for (double c : scalar_) most = std::max(most, c);
     }
     s.map = render::ColourMap::viridis;
