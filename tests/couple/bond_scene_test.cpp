@@ -89,18 +89,9 @@ TEST(BondScene, WithoutBedBondsNothingIsAllocated) {
 // is ~1e5 Pa), with 1e3 Pa they break and the log counts them.
 std::vector<double> bend_small_beam(const std::string& strength, std::vector<std::string>& cols,
                                     double& formed, double& peak) {
-  model::Model m = testing::compile_scene(kStraw, {{"bed.tube.radius", "1 mm"},
-                                                   {"bed.tube.length", "82 mm"},
-                                                   {"bed.tube.outer_diameter", "6.9 mm"},
-                                                   {"bed.tube.wall", "2 mm"},
-                                                   {"bed.tube.rings", "41"},
-                                                   {"bed.tube.per_ring", "6"},
-                                                   {"straw_z", "3.455 mm"},
-                                                   {"bed.bonds.max_gap", "0.5 mm"},
-                                                   {"bed.bonds.normal_strength", strength},
+  model::Model m = testing::compile_m3_small_beam({{"bed.bonds.normal_strength", strength},
                                                    {"bed.bonds.shear_strength", strength},
                                                    {"nose_speed", "1 m/s"},
-                                                   {"travel", "1.2 mm"},
                                                    {"output.log_every", "50 us"}});
   couple::BedReport report;
   couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));

@@ -18,23 +18,12 @@
 namespace tilth {
 namespace {
 
-const std::string kStraw = testing::source_dir() + "/scenes/m3_straw_bending.yaml";
-
-// The small beam of bond_scene_test.cpp: 41 rings of 6 spheres of r 1 mm, 82 mm long, the
-// nose down 1.2 mm (it touches after 0.1 mm); a log row every 50 um of travel.
+// The small beam (testing::compile_m3_small_beam) scaled by `scale`, the nose at `speed`
+// (m/s); a log row every 50 um of travel.
 model::Model small_beam(const std::string& scale, const std::string& dt, double speed) {
-  return testing::compile_scene(kStraw, {{"bed.tube.radius", "1 mm"},
-                                         {"bed.tube.length", "82 mm"},
-                                         {"bed.tube.outer_diameter", "6.9 mm"},
-                                         {"bed.tube.wall", "2 mm"},
-                                         {"bed.tube.rings", "41"},
-                                         {"bed.tube.per_ring", "6"},
-                                         {"straw_z", "3.455 mm"},
-                                         {"bed.bonds.max_gap", "0.5 mm"},
-                                         {"bed.density_scale", scale},
+  return testing::compile_m3_small_beam({{"bed.density_scale", scale},
                                          {"bed.dt", dt},
                                          {"nose_speed", fmt::format("{} m/s", speed)},
-                                         {"travel", "1.2 mm"},
                                          {"output.log_every", fmt::format("{} s", 50e-6 / speed)}});
 }
 

@@ -22,28 +22,16 @@
 namespace tilth::dem {
 namespace {
 
-constexpr double kR = 1.0e-3;           // m, sphere radius
-constexpr double kRho = 1000.0;         // kg/m^3
-constexpr double kGap = 0.05 * kR;      // m, surface gap of bonded neighbours (no contact)
-constexpr double kL = 2.0 * kR + kGap;  // m, bond length (centre distance)
-constexpr double kDt = 1.0e-6;          // s (omega_max dt ~ 0.3 for the bonds below)
+using test::bond_params;
+constexpr double kR = test::kBondR;      // m, sphere radius
+constexpr double kRho = test::kBondRho;  // kg/m^3
+constexpr double kGap = test::kBondGap;  // m, surface gap of bonded neighbours (no contact)
+constexpr double kL = test::kBondL;      // m, bond length (centre distance)
+constexpr double kDt = 1.0e-6;           // s (omega_max dt ~ 0.3 for the bonds below)
 constexpr double kPi = std::numbers::pi;
 
-BondParams bond_params() {
-  BondParams p;
-  p.normal_stiffness = 1.0e10;  // N/m^3 (SPEC M3 range 1e10-4e10)
-  p.shear_stiffness = 0.75e10;  // N/m^3
-  p.normal_strength = 1.0e12;   // Pa: unbreakable unless a test sets it
-  p.shear_strength = 1.0e12;    // Pa
-  p.radius = 0.8 * kR;          // m
-  return p;
-}
-
-// Soft spheres, no rolling law, gravity off: contact forces only where spheres overlap.
 Model make_model(double restitution = 0.5, double dt = kDt) {
-  ModelSpec spec = test::one_material(1.0e6, 0.3, kRho, restitution, 0.5, 0.0, dt);
-  spec.rolling = RollingModel::kNone;
-  return Model(spec);
+  return test::bond_model(restitution, dt);
 }
 
 std::size_t idx(const State& s, std::uint32_t id) {

@@ -24,29 +24,15 @@
 namespace tilth::dem {
 namespace {
 
-constexpr double kR = 1.0e-3;           // m, sphere radius
-constexpr double kRho = 1000.0;         // kg/m^3
-constexpr double kGap = 0.05 * kR;      // m, surface gap of bonded neighbours (no contact)
-constexpr double kL = 2.0 * kR + kGap;  // m, bond length (centre distance)
+using test::bond_params;
+constexpr double kR = test::kBondR;      // m, sphere radius
+constexpr double kRho = test::kBondRho;  // kg/m^3
+constexpr double kGap = test::kBondGap;  // m, surface gap of bonded neighbours (no contact)
+constexpr double kL = test::kBondL;      // m, bond length (centre distance)
 
 auto all = [](std::size_t) { return true; };
 
-BondParams bond_params() {  // as bond_test.cpp
-  BondParams p;
-  p.normal_stiffness = 1.0e10;  // N/m^3
-  p.shear_stiffness = 0.75e10;  // N/m^3
-  p.normal_strength = 1.0e12;   // Pa: unbreakable
-  p.shear_strength = 1.0e12;    // Pa
-  p.radius = 0.8 * kR;          // m
-  return p;
-}
-
-// Soft spheres, no rolling law, gravity off: no contact force while bonded spheres keep a gap.
-Model make_model(double dt) {
-  ModelSpec spec = test::one_material(1.0e6, 0.3, kRho, 0.5, 0.5, 0.0, dt);
-  spec.rolling = RollingModel::kNone;
-  return Model(spec);
-}
+Model make_model(double dt) { return test::bond_model(0.5, dt); }
 
 // A's dense matrix, column by column from BondStiffness::apply.
 Eigen::MatrixXd dense(const BondStiffness& a) {

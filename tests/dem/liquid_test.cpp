@@ -175,6 +175,17 @@ TEST(Liquid, NoSolidGoesAboveSaturation) {
   EXPECT_NEAR(liquid_totals(model, s).total(), total0, 1e-14 * total0);
 }
 
+// Droplets of 5 mm (the liquid, material 1) on a lattice 0.10-0.16 m above a 0.2 m bin.
+void add_rain(State& s) {
+  LatticeFill rain;
+  rain.region = {Vec3(0, 0, 0.10), Vec3(0.2, 0.2, 0.16)};
+  rain.radius = 0.005;
+  rain.density = 1000.0;
+  rain.material = 1;
+  rain.seed = 2;
+  fill_lattice(s, rain);
+}
+
 // A soil bed of mixed contents with droplets raining on it; conduction fast (t_c = 0.05 s)
 // so that every exchange path is busy. Liquid in particles + carried out is constant.
 State rain_run(const Model& model, double seconds, int threads, std::size_t* builds = nullptr) {
@@ -184,13 +195,7 @@ State rain_run(const Model& model, double seconds, int threads, std::size_t* bui
   soil.region = {Vec3(0, 0, 0), Vec3(0.2, 0.2, 0.08)};
   soil.material = 0;
   fill_lattice(s, soil);
-  LatticeFill rain = soil;
-  rain.region = {Vec3(0, 0, 0.10), Vec3(0.2, 0.2, 0.16)};
-  rain.radius = 0.005;
-  rain.density = 1000.0;
-  rain.material = 1;
-  rain.seed = 2;
-  fill_lattice(s, rain);
+  add_rain(s);
   init_liquid(model, s);
   // Mixed contents: every seventh soil particle wetter (above the gradient bound).
   for (std::size_t i = 0; i < s.n; ++i)
@@ -241,13 +246,7 @@ TEST(Liquid, ClumpsSoakUpLiquidAndKeepTheAccount) {
   fill_lattice(s, soil);
   for (int k = 0; k < 6; ++k)
     add_clump(model, s, 0, Vec3(0.1, 0.02 + 0.03 * k, 0.07), Quat::Identity());
-  LatticeFill rain = soil;
-  rain.region = {Vec3(0, 0, 0.10), Vec3(0.2, 0.2, 0.16)};
-  rain.radius = 0.005;
-  rain.density = 1000.0;
-  rain.material = 1;
-  rain.seed = 2;
-  fill_lattice(s, rain);
+  add_rain(s);
   init_liquid(model, s);
   const double total0 = liquid_totals(model, s).total();
   const double rod0 = s.clumps.mass[0];

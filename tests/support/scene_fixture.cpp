@@ -40,4 +40,18 @@ model::Model compile_scene(const std::string& path, const std::vector<scene::Ove
   return model::compile(scene::load_scene(path, overrides));
 }
 
+model::Model compile_m3_small_beam(const std::vector<scene::Override>& more) {
+  std::vector<scene::Override> o = {{"bed.tube.radius", "1 mm"},
+                                    {"bed.tube.length", "82 mm"},
+                                    {"bed.tube.outer_diameter", "6.9 mm"},
+                                    {"bed.tube.wall", "2 mm"},
+                                    {"bed.tube.rings", "41"},
+                                    {"bed.tube.per_ring", "6"},
+                                    {"straw_z", "3.455 mm"},
+                                    {"bed.bonds.max_gap", "0.5 mm"},
+                                    {"travel", "1.2 mm"}};
+  o.insert(o.end(), more.begin(), more.end());
+  return compile_scene(source_dir() + "/scenes/m3_straw_bending.yaml", o);
+}
+
 }  // namespace tilth::testing

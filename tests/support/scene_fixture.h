@@ -28,6 +28,10 @@ extern const std::string kM1SoilAndSteel;
 // The repository root (for models/, meshes/, scenes/).
 std::string source_dir();
 
+// scenes/m3_straw_bending.yaml made a small bonded beam (41 rings of 6 spheres of r 1 mm,
+// 82 mm long, the nose down 1.2 mm: it touches after 0.1 mm), followed by `more`.
+model::Model compile_m3_small_beam(const std::vector<scene::Override>& more);
+
 // Parses and compiles a scene file.
 model::Model compile_scene(const std::string& path,
                            const std::vector<scene::Override>& overrides = {});
