@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -166,11 +167,14 @@ void print_bed(const model::BedModel& b) {
   }
   if (const auto& bo = b.bonds)
     fmt::print(
-        "  bonds   '{}' pairs closer than {:g} mm at t = {:g} s: k_n {:g}, k_t {:g} N/m^3, R_B "
-        "{:g} "
-        "mm, sigma_max {:g}, tau_max {:g} Pa, damping {:g}\n",
-        s.materials[static_cast<std::size_t>(bo->material)].name, bo->max_gap * 1e3, bo->at,
-        bo->params.normal_stiffness, bo->params.shear_stiffness, bo->params.radius * 1e3,
+        "  bonds   '{}' pairs {} at t = {:g} s: k_n {:g}, k_t {:g} N/m^3, R_B {:g} mm, "
+        "sigma_max {:g}, tau_max {:g} Pa, damping {:g}\n",
+        s.materials[static_cast<std::size_t>(bo->material)].name,
+        std::isinf(bo->reach.max_distance)
+            ? fmt::format("closer than {:g} mm", bo->reach.max_gap * 1e3)
+            : fmt::format("with centres closer than {:g} mm (contact radius {:g} mm)",
+                          bo->reach.max_distance * 1e3, 0.5 * bo->reach.max_distance * 1e3),
+        bo->at, bo->params.normal_stiffness, bo->params.shear_stiffness, bo->params.radius * 1e3,
         bo->params.normal_strength, bo->params.shear_strength, bo->params.damping);
   fmt::print("  file    {}\n", s.file.empty()
                                    ? "none (prepared every run)"

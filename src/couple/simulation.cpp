@@ -231,7 +231,7 @@ void Simulation::form_bonds_when_due() {
   dem::form_bonds(
       *bed_, *bonds_, bm.params,
       [&](std::size_t i) { return bed_->material[i] == material || bed_->material[i] == cross; },
-      bm.max_gap,
+      bm.reach,
       [&](std::size_t i, std::size_t j) {
         return bed_->material[i] == material || bed_->material[j] == material;
       });

@@ -27,10 +27,19 @@ std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
 std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
                        const std::function<bool(std::size_t)>& select, double max_gap,
                        const std::function<bool(std::size_t, std::size_t)>& accept) {
+  return form_bonds(s, bonds, p, select, BondReach::gap(max_gap), accept);
+}
+
+std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
+                       const std::function<bool(std::size_t)>& select, const BondReach& reach,
+                       const std::function<bool(std::size_t, std::size_t)>& accept) {
   // Programming error rather than bad input: scenes validate these with line:column.
   if (!(p.normal_stiffness > 0 && p.shear_stiffness > 0 && p.radius > 0 && p.normal_strength > 0 &&
         p.shear_strength > 0 && p.damping >= 0))
     throw std::invalid_argument("dem: bond stiffnesses, radius and strengths must be > 0");
+  if (!(reach.max_gap >= 0 && reach.max_distance > 0) ||
+      (std::isinf(reach.max_gap) && std::isinf(reach.max_distance)))
+    throw std::invalid_argument("dem: a bond reach needs a finite max_gap or max_distance");
   std::vector<std::uint32_t> sel;
   double r_max = 0.0;
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
@@ -44,7 +53,8 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
   }
   if (sel.size() < 2) return 0;
   // Any pair closer than the cut-off lies in the same or an adjacent cell.
-  const double cell = std::max(2.0 * r_max + max_gap, 1e-3 * r_max);
+  const double cell =
+      std::max(std::min(2.0 * r_max + reach.max_gap, reach.max_distance), 1e-3 * r_max);
   const Vec3 span = (hi - lo) / cell;
   const std::uint64_t gy = static_cast<std::uint64_t>(span.y()) + 1;
   const std::uint64_t gz = static_cast<std::uint64_t>(span.z()) + 1;
@@ -84,8 +94,9 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
             // Each unordered pair once: from the particle with the smaller id.
             if (s.id[j] <= s.id[i]) continue;
             const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], dz = s.z[j] - s.z[i];
-            const double gap = std::sqrt(dx * dx + dy * dy + dz * dz) - s.radius[i] - s.radius[j];
-            if (!(gap < max_gap)) continue;
+            const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+            if (!(dist - s.radius[i] - s.radius[j] < reach.max_gap && dist < reach.max_distance))
+              continue;
             if (s.is_member(i) && s.is_member(j) && s.body[i] == s.body[j]) continue;
             if (accept && !accept(i, j)) continue;
             const std::uint64_t pk = pair_key(s.id[i], s.id[j]);

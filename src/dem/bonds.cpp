@@ -2,8 +2,11 @@
 // parallel, into per-bond scratch), then the loads added to the particles in bond order.
 #include "dem/bonds.h"
 
+#include <algorithm>
 #include <cassert>
 #include <utility>
+
+#include "dem/clones.h"
 
 namespace tilth::dem {
 
@@ -61,6 +64,187 @@ void map_indices(const State& s, Bonds& bonds) {
   }
   if (gone) bonds.lost += compact(bonds, bonds.intact);
   bonds.indices_valid = true;
+}
+
+// Raw restrict pointers for the vectorised update loop (through State& the compiler would
+// assume aliasing between the particle arrays and the bond arrays it writes).
+struct BondArrays {
+  const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *rad, *mass, *inertia;
+  const std::uint32_t *ia, *ib;
+  const std::uint16_t* kind;
+  BondHistory* history;
+  BondLoad* load;
+  std::uint8_t* intact;
+  BondArrays(const State& s, Bonds& b)
+      : x(s.x.data()),
+        y(s.y.data()),
+        z(s.z.data()),
+        vx(s.vx.data()),
+        vy(s.vy.data()),
+        vz(s.vz.data()),
+        wx(s.wx.data()),
+        wy(s.wy.data()),
+        wz(s.wz.data()),
+        rad(s.radius.data()),
+        mass(s.mass.data()),
+        inertia(s.inertia.data()),
+        ia(b.ia.data()),
+        ib(b.ib.data()),
+        kind(b.kind.data()),
+        history(b.history.data()),
+        load(b.load.data()),
+        intact(b.intact.data()) {}
+};
+
+// Bonds are updated in batches of kBatch: gathered into plain arrays, updated by one loop
+// without branches over them (it vectorises: contiguous inputs, no pointers into records),
+// written back.
+constexpr int kBatch = 32;
+
+struct BondBatch {
+  double dx[kBatch], dy[kBatch], dz[kBatch];              // m, x_b - x_a
+  double vax[kBatch], vay[kBatch], vaz[kBatch];           // m/s
+  double vbx[kBatch], vby[kBatch], vbz[kBatch];           // m/s
+  double wax[kBatch], way[kBatch], waz[kBatch];           // rad/s
+  double wbx[kBatch], wby[kBatch], wbz[kBatch];           // rad/s
+  double ra[kBatch], rb[kBatch];                          // m
+  double ma[kBatch], mb[kBatch], ia[kBatch], ib[kBatch];  // kg, kg m^2 (damped only)
+  double fn[kBatch], mn[kBatch];                          // history in/out
+  double ftx[kBatch], fty[kBatch], ftz[kBatch];
+  double mtx[kBatch], mty[kBatch], mtz[kBatch];
+  double nx[kBatch], ny[kBatch], nz[kBatch];
+  double fx[kBatch], fy[kBatch], fz[kBatch];     // N, load out
+  double tax[kBatch], tay[kBatch], taz[kBatch];  // N m
+  double tbx[kBatch], tby[kBatch], tbz[kBatch];
+  std::uint8_t ok[kBatch];
+};
+
+// ParallelBond::step of the bonds [b0, b0 + count), count <= kBatch. Uniform: one kind of
+// bond, its constants not looked up per bond.
+template <bool Damped, bool Uniform>
+[[gnu::always_inline]] inline void update_batch(const BondArrays& a, const BondConstants* kc,
+                                                double dt, std::ptrdiff_t b0, int count,
+                                                BondBatch& __restrict t) {
+  using bond_detail::V3;
+  for (int k = 0; k < count; ++k) {
+    const std::uint32_t i = a.ia[b0 + k], j = a.ib[b0 + k];
+    t.dx[k] = a.x[j] - a.x[i];
+    t.dy[k] = a.y[j] - a.y[i];
+    t.dz[k] = a.z[j] - a.z[i];
+    t.vax[k] = a.vx[i];
+    t.vay[k] = a.vy[i];
+    t.vaz[k] = a.vz[i];
+    t.vbx[k] = a.vx[j];
+    t.vby[k] = a.vy[j];
+    t.vbz[k] = a.vz[j];
+    t.wax[k] = a.wx[i];
+    t.way[k] = a.wy[i];
+    t.waz[k] = a.wz[i];
+    t.wbx[k] = a.wx[j];
+    t.wby[k] = a.wy[j];
+    t.wbz[k] = a.wz[j];
+    t.ra[k] = a.rad[i];
+    t.rb[k] = a.rad[j];
+    if constexpr (Damped) {
+      t.ma[k] = a.mass[i];
+      t.mb[k] = a.mass[j];
+      t.ia[k] = a.inertia[i];
+      t.ib[k] = a.inertia[j];
+    }
+    const BondHistory& h = a.history[b0 + k];
+    t.fn[k] = h.fn;
+    t.mn[k] = h.mn;
+    t.ftx[k] = h.ft[0];
+    t.fty[k] = h.ft[1];
+    t.ftz[k] = h.ft[2];
+    t.mtx[k] = h.mt[0];
+    t.mty[k] = h.mt[1];
+    t.mtz[k] = h.mt[2];
+    t.nx[k] = h.n[0];
+    t.ny[k] = h.n[1];
+    t.nz[k] = h.n[2];
+  }
+  // No `omp simd` here: with it GCC 12 keeps the law's locals in per-lane arrays and gives up;
+  // without it this loop is vectorised (-fopt-info-vec), 2 or 4 bonds at a time.
+  for (int k = 0; k < count; ++k) {
+    const BondConstants& p = Uniform ? kc[0] : kc[a.kind[b0 + k]];
+    BondSprings h{t.fn[k],
+                  {t.ftx[k], t.fty[k], t.ftz[k]},
+                  t.mn[k],
+                  {t.mtx[k], t.mty[k], t.mtz[k]},
+                  {t.nx[k], t.ny[k], t.nz[k]}};
+    V3 f, ta, tb;
+    t.ok[k] =
+        ParallelBond::step<Damped>(p, {t.dx[k], t.dy[k], t.dz[k]}, {t.vax[k], t.vay[k], t.vaz[k]},
+                                   {t.vbx[k], t.vby[k], t.vbz[k]}, {t.wax[k], t.way[k], t.waz[k]},
+                                   {t.wbx[k], t.wby[k], t.wbz[k]}, t.ra[k], t.rb[k],
+                                   Damped ? t.ma[k] : 0.0, Damped ? t.mb[k] : 0.0,
+                                   Damped ? t.ia[k] : 0.0, Damped ? t.ib[k] : 0.0, dt, h, f, ta, tb)
+            ? 1
+            : 0;
+    t.fn[k] = h.fn;
+    t.mn[k] = h.mn;
+    t.ftx[k] = h.ft.x;
+    t.fty[k] = h.ft.y;
+    t.ftz[k] = h.ft.z;
+    t.mtx[k] = h.mt.x;
+    t.mty[k] = h.mt.y;
+    t.mtz[k] = h.mt.z;
+    t.nx[k] = h.n.x;
+    t.ny[k] = h.n.y;
+    t.nz[k] = h.n.z;
+    t.fx[k] = f.x;
+    t.fy[k] = f.y;
+    t.fz[k] = f.z;
+    t.tax[k] = ta.x;
+    t.tay[k] = ta.y;
+    t.taz[k] = ta.z;
+    t.tbx[k] = tb.x;
+    t.tby[k] = tb.y;
+    t.tbz[k] = tb.z;
+  }
+  for (int k = 0; k < count; ++k) {
+    BondHistory& h = a.history[b0 + k];
+    h.fn = t.fn[k];
+    h.mn = t.mn[k];
+    h.ft[0] = t.ftx[k];
+    h.ft[1] = t.fty[k];
+    h.ft[2] = t.ftz[k];
+    h.mt[0] = t.mtx[k];
+    h.mt[1] = t.mty[k];
+    h.mt[2] = t.mtz[k];
+    h.n[0] = t.nx[k];
+    h.n[1] = t.ny[k];
+    h.n[2] = t.nz[k];
+    BondLoad& l = a.load[b0 + k];
+    l.f[0] = t.fx[k];
+    l.f[1] = t.fy[k];
+    l.f[2] = t.fz[k];
+    l.ta[0] = t.tax[k];
+    l.ta[1] = t.tay[k];
+    l.ta[2] = t.taz[k];
+    l.tb[0] = t.tbx[k];
+    l.tb[1] = t.tby[k];
+    l.tb[2] = t.tbz[k];
+    a.intact[b0 + k] = t.ok[k];
+  }
+}
+
+// The bonds [b0, b1) in batches.
+TILTH_DEM_CLONES void update_range(const BondArrays& a, const BondConstants* kc, bool damped,
+                                   bool uniform, double dt, std::ptrdiff_t b0, std::ptrdiff_t b1) {
+  BondBatch t;
+  for (std::ptrdiff_t b = b0; b < b1; b += kBatch) {
+    const int count = static_cast<int>(std::min<std::ptrdiff_t>(kBatch, b1 - b));
+    if (damped && uniform)
+      update_batch<true, true>(a, kc, dt, b, count, t);
+    else if (damped)
+      update_batch<true, false>(a, kc, dt, b, count, t);
+    else if (uniform)
+      update_batch<false, true>(a, kc, dt, b, count, t);
+    else
+      update_batch<false, false>(a, kc, dt, b, count, t);
+  }
 }
 
 inline BondKinematics kinematics(const State& s, std::uint32_t a, std::uint32_t b) {
@@ -135,18 +319,19 @@ void add_bond_forces(const Model& model, State& state, Bonds& bonds) {
   map_indices(state, bonds);
   const auto nb = static_cast<std::ptrdiff_t>(bonds.size());
   const double dt = model.dt();
-  const State& s = state;
+  const BondArrays arrays(state, bonds);
+  bool damped = false;
+  for (const BondConstants& c : bonds.constants) damped |= c.damping > 0.0;
+  const bool uniform = bonds.constants.size() == 1;
   // Each bond writes only its own history and scratch: no conflicts, any thread count.
+  // Chunks of whole cache lines of bonds per thread.
+  constexpr std::ptrdiff_t kChunk = 256;
+  const std::ptrdiff_t chunks = (nb + kChunk - 1) / kChunk;
 #pragma omp parallel for schedule(static) if (nb >= \
                                               static_cast <std::ptrdiff_t>(bonds.parallel_min))
-  for (std::ptrdiff_t b = 0; b < nb; ++b) {
-    const auto k = static_cast<std::size_t>(b);
-    const BondKinematics kin = kinematics(s, bonds.ia[k], bonds.ib[k]);
-    bonds.intact[k] = ParallelBond::update(bonds.constants[bonds.kind[k]], kin, dt,
-                                           bonds.history[k], bonds.load[k])
-                          ? 1
-                          : 0;
-  }
+  for (std::ptrdiff_t q = 0; q < chunks; ++q)
+    update_range(arrays, bonds.constants.data(), damped, uniform, dt, q * kChunk,
+                 std::min(nb, (q + 1) * kChunk));
   scatter(state, bonds);
   std::size_t broke = 0;
   for (std::ptrdiff_t b = 0; b < nb; ++b)

@@ -49,10 +49,13 @@ struct Bonds {
 };
 
 // Bonds every pair of particles i, j with select(i) and select(j) (and accept(i, j), when
-// given) whose surface gap |x_j - x_i| - r_i - r_j is below max_gap (m; overlapping pairs
-// included), with the parameters p; pairs bonded already and members of one clump (one
-// rigid body) are skipped. Cell grid of edge 2 r_max + max_gap over the selected particles
-// (O(n log n)). Returns the number of bonds made.
+// given) within `reach`, with the parameters p; pairs bonded already and members of one
+// clump (one rigid body) are skipped. Cell grid of edge min(2 r_max + max_gap,
+// max_distance) over the selected particles (O(n log n)). Returns the number of bonds made.
+std::size_t form_bonds(const State& state, Bonds& bonds, const BondParams& p,
+                       const std::function<bool(std::size_t)>& select, const BondReach& reach,
+                       const std::function<bool(std::size_t, std::size_t)>& accept = {});
+// The same with BondReach::gap(max_gap).
 std::size_t form_bonds(const State& state, Bonds& bonds, const BondParams& p,
                        const std::function<bool(std::size_t)>& select, double max_gap,
                        const std::function<bool(std::size_t, std::size_t)>& accept = {});

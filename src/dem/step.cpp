@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "dem/clones.h"
 #include "dem/clump_motion.h"
 #include "dem/contact_kernel.h"
 #include "dem/liquid.h"
@@ -141,17 +142,6 @@ struct Worst {
   double ov = -1.0;                    // -, d / (R_i + R_j)
   std::uint32_t a = kNone, b = kNone;  // particle ids
 };
-
-// Why several clones: the hot loops vectorise 2 doubles wide on baseline x86-64 but 4 or 8
-// wide with AVX2/AVX-512; the loader picks the clone for the CPU it runs on, so one binary
-// runs everywhere. -ffp-contract=off (CMakeLists.txt) keeps FMA out, so every clone gives
-// bitwise the same results as the baseline one.
-#if defined(__x86_64__) && defined(__gnu_linux__) && !defined(TILTH_DEM_NO_CLONES)
-#define TILTH_DEM_CLONES \
-  __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
-#else
-#define TILTH_DEM_CLONES
-#endif
 
 // Sphere-sphere forces of the half-list rows [i0, i1) (one slab), added to the particles in
 // row order; returns the largest d / (R_i + R_j) and records the deepest contact in `worst`

@@ -239,7 +239,8 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     bond.params.radius = bs->radius;
     bond.params.damping = bs->damping;
     bond.params.torsion_factor = bs->torsion_factor;
-    bond.max_gap = bs->max_gap;
+    bond.reach = bs->contact_radius > 0 ? dem::BondReach::contact_radius(bs->contact_radius)
+                                        : dem::BondReach::gap(bs->max_gap);
     bond.at = bs->at;
     bm.bonds = bond;
   }

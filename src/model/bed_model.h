@@ -26,7 +26,7 @@ struct BondModel {
   dem::BondParams params;
   int material = -1;     // index into dem->materials(): particles of it are bonded
   int cross = -1;        // and particles of this one to them (not to each other); -1: none
-  double max_gap = 0.0;  // m, surface gap below which a pair is bonded
+  dem::BondReach reach;  // which pairs are close enough
   double at = 0.0;       // s, when the bonds form
 };
 

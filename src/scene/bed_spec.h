@@ -79,7 +79,8 @@ struct BondsSpec {
   double shear_strength = 0.0;    // Pa, tau_max
   double damping = 0.0;           // 1, zeta
   double torsion_factor = 2.0;    // 1, c of the torsion term (SPEC: 2)
-  double max_gap = 0.0;           // m, surface gap below which a pair is bonded
+  double max_gap = -1.0;          // m, surface gap below which a pair is bonded (< 0: unset)
+  double contact_radius = 0.0;    // m, EDEM contact radius: centres closer than 2x (0: unset)
   double at = 0.0;                // s, when the bonds form
 };
 

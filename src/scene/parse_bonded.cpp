@@ -48,7 +48,12 @@ BondsSpec read_bonds(Reader r) {
   b.damping = r.quantity_or("damping", dim::kNone, b.damping, Range::between(0.0, 10.0));
   b.torsion_factor =
       r.quantity_or("torsion_factor", dim::kNone, b.torsion_factor, Range::between(0.0, 10.0));
-  b.max_gap = r.quantity("max_gap", dim::kLength, Range::non_negative());
+  // Exactly one reach: a surface gap, or EDEM's contact radius (centres closer than 2 rc).
+  const bool gap = r.has("max_gap"), rc = r.has("contact_radius");
+  if (gap && rc) r.fail("contact_radius", "give either max_gap or contact_radius, not both");
+  if (!gap && !rc) r.fail("max_gap", "required value is missing (or give contact_radius)");
+  if (gap) b.max_gap = r.quantity("max_gap", dim::kLength, Range::non_negative());
+  if (rc) b.contact_radius = r.quantity("contact_radius", dim::kLength, Range::positive());
   b.at = r.quantity_or("at", dim::kTime, b.at, Range::non_negative());
   r.finish();
   return b;

@@ -356,6 +356,35 @@ TEST(BondForm, CubicLatticeGetsFaceNeighboursOnlyAndNoDuplicates) {
   for (std::size_t b = 0; b < bonds.size(); ++b) EXPECT_LT(bonds.id_a[b], bonds.id_b[b]);
 }
 
+// EDEM's contact radius rc (SPEC M2): every pair with centres closer than 2 rc is bonded,
+// however far apart the surfaces are. On a cubic lattice of pitch L: 2 rc = 1.5 L takes the
+// face (L) and face-diagonal (1.41 L) neighbours, 1.8 L the body diagonals (1.73 L) too.
+TEST(BondForm, ContactRadiusBondsCentresCloserThanTwiceIt) {
+  State s;
+  const int n = 6;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) s.add_sphere(kL * Vec3(i, j, k), kR, kRho, 0);
+  const int face = 3 * n * n * (n - 1), diagonal = 6 * n * (n - 1) * (n - 1);
+  const int body = 4 * (n - 1) * (n - 1) * (n - 1);
+  Bonds planar, all_three;
+  EXPECT_EQ(form_bonds(s, planar, bond_params(), all, BondReach::contact_radius(0.75 * kL)),
+            static_cast<std::size_t>(face + diagonal));
+  EXPECT_EQ(form_bonds(s, all_three, bond_params(), all, BondReach::contact_radius(0.9 * kL)),
+            static_cast<std::size_t>(face + diagonal + body));
+  double longest = 0.0;
+  for (std::size_t b = 0; b < all_three.size(); ++b) {
+    const std::uint32_t i = all_three.id_a[b], j = all_three.id_b[b];  // ids = indices here
+    longest = std::max(longest, Vec3(s.x[j] - s.x[i], s.y[j] - s.y[i], s.z[j] - s.z[i]).norm());
+  }
+  EXPECT_NEAR(longest, std::sqrt(3.0) * kL, 1e-12);
+  // Both limits at once: the tighter one decides.
+  Bonds both;
+  EXPECT_EQ(form_bonds(s, both, bond_params(), all, BondReach{0.2 * kR, 1.8 * kL}),
+            static_cast<std::size_t>(face));
+  EXPECT_THROW(form_bonds(s, both, bond_params(), all, BondReach{}), std::invalid_argument);
+}
+
 // A straight row of n + 1 bonded spheres along x (centre distance kL).
 void add_row(State& s, int n) {
   for (int m = 0; m <= n; ++m) s.add_sphere(Vec3(m * kL, 0, 0), kR, kRho, 0);
