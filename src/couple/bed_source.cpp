@@ -27,11 +27,16 @@ std::string read_text(const std::string& path) {
 }  // namespace
 
 double surface_height(const dem::State& s) {
-  if (s.n == 0) return 0.0;
-  std::vector<double> top(s.n);
-  for (std::size_t i = 0; i < s.n; ++i) top[i] = s.z[i] + s.radius[i];
+  // Why free spheres only: straw lying on the soil or standing in it is not its surface.
+  std::vector<double> top;
+  top.reserve(s.n);
+  for (std::size_t i = 0; i < s.n; ++i)
+    if (!s.is_member(i)) top.push_back(s.z[i] + s.radius[i]);
+  if (top.empty())
+    for (std::size_t i = 0; i < s.n; ++i) top.push_back(s.z[i] + s.radius[i]);
+  if (top.empty()) return 0.0;
   // Why the 99th percentile: a few particles resting on top must not set the surface.
-  std::size_t k = s.n - 1 - s.n / 100;
+  const std::size_t k = top.size() - 1 - top.size() / 100;
   std::nth_element(top.begin(), top.begin() + static_cast<long>(k), top.end());
   return top[k];
 }

@@ -32,7 +32,8 @@ struct BedReport {
   double clump_area = 0.0;                    // m^2, the area they were strewn on (prepared)
 };
 
-// The bed's surface: the 99th percentile of the particle tops (z + r), so that a few
+// The bed's surface: the 99th percentile of the tops (z + r) of the free spheres (clump
+// members, the straw, left out; all particles when there are only clumps), so that a few
 // particles resting on top do not set it (m).
 double surface_height(const dem::State& bed);
 
