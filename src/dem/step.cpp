@@ -417,8 +417,14 @@ Kick make_kick(const Model& model, const State& s, double kick, double dt, bool 
 }
 
 // Where a pass stands: overlap, worst contact, and (fused kick) displacement and trouble.
+// Largest d / (2 R) allowed against a mesh wall, whatever max_overlap_fraction says: the
+// mesh query sees a sphere only while its centre is in front of a face, so the overlap there
+// cannot pass d = R (0.5): a sphere pushed that deep would silently go through the part.
+constexpr double kMeshOverlapLimit = 0.45;
+
 struct PassResult {
-  double max_ov = 0.0;  // -, largest overlap fraction (pairs and planes)
+  double max_ov = 0.0;   // -, largest overlap fraction (pairs and planes)
+  double mesh_ov = 0.0;  // -, largest d / (2 R) against a mesh wall
   Worst worst;
   double disp2 = 0.0;  // m^2, largest squared displacement since the build (fused kick)
   int bad = 0;         // speed / NaN flag of the fused kick
@@ -489,6 +495,18 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
   // The deepest contact was recorded by the force pass (positions may have moved on since).
   const double max_ov = r.max_ov;
   const StepEstimate est = estimate_time_step(model, s);
+  if (r.mesh_ov > kMeshOverlapLimit)
+    throw NumericalError(
+        s.time,
+        fmt::format("dem: a sphere is {:.3g} of its radius into a mesh wall (limit {:.3g}) at "
+                    "t = {:.6g} s: its centre is about to cross the part's surface, after which "
+                    "it would lose the contact and pass through; likely cause: the soil pushed "
+                    "against the part is stronger than its contact stiffness carries (stiff "
+                    "bonds or a soft shear modulus), or a part faster than dt allows (dt = "
+                    "{:.3g} s, Rayleigh time {:.3g} s); raise the particles' shear modulus, "
+                    "reduce the part's speed or dt",
+                    2.0 * r.mesh_ov, 2.0 * kMeshOverlapLimit, s.time, model.dt(),
+                    est.rayleigh_time));
   throw NumericalError(
       s.time,
       fmt::format("dem: overlap of {:.3g} of the radii sum (bound {:.3g}){} at t = {:.6g} s; "
@@ -544,10 +562,14 @@ PassResult forces_impl(const Model& model, State& s, MeshWalls* meshes, bool zer
   const Kick* fused = meshes ? nullptr : kick;
   PassResult r = model.material_count() == 1 ? pair_pass<Rolling, true>(model, s, fused)
                                              : pair_pass<Rolling, false>(model, s, fused);
-  if (meshes) r.max_ov = std::max(r.max_ov, mesh_forces(model, s, *meshes));
+  if (meshes) {
+    r.mesh_ov = mesh_forces(model, s, *meshes);
+    r.max_ov = std::max(r.max_ov, r.mesh_ov);
+  }
   s.max_overlap_fraction = r.max_ov;
   s.forces_valid = fused == nullptr;
-  if (r.max_ov > model.spec().max_overlap_fraction) overlap_failure(model, s, r);
+  if (r.max_ov > model.spec().max_overlap_fraction || r.mesh_ov > kMeshOverlapLimit)
+    overlap_failure(model, s, r);
   return r;
 }
 

@@ -336,12 +336,18 @@ TEST(BondDamping, TwoSphereOscillationDecaysAtTheDampingRatio) {
   std::printf("bond damping: zeta %.5f from the decay (set %.5f)\n", zeta, p.damping);
 }
 
-TEST(BondForm, CubicLatticeGetsFaceNeighboursOnlyAndNoDuplicates) {
+// n^3 spheres of radius kR on a cubic lattice of pitch kL (ids = indices).
+State cubic_lattice(int n) {
   State s;
-  const int n = 6;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) s.add_sphere(kL * Vec3(i, j, k), kR, kRho, 0);
+  return s;
+}
+
+TEST(BondForm, CubicLatticeGetsFaceNeighboursOnlyAndNoDuplicates) {
+  const int n = 6;
+  State s = cubic_lattice(n);
   Bonds bonds;
   const std::size_t made = form_bonds(s, bonds, bond_params(), all, 0.2 * kR);
   EXPECT_EQ(made, static_cast<std::size_t>(3 * n * n * (n - 1)));
@@ -360,11 +366,8 @@ TEST(BondForm, CubicLatticeGetsFaceNeighboursOnlyAndNoDuplicates) {
 // however far apart the surfaces are. On a cubic lattice of pitch L: 2 rc = 1.5 L takes the
 // face (L) and face-diagonal (1.41 L) neighbours, 1.8 L the body diagonals (1.73 L) too.
 TEST(BondForm, ContactRadiusBondsCentresCloserThanTwiceIt) {
-  State s;
   const int n = 6;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) s.add_sphere(kL * Vec3(i, j, k), kR, kRho, 0);
+  State s = cubic_lattice(n);
   const int face = 3 * n * n * (n - 1), diagonal = 6 * n * (n - 1) * (n - 1);
   const int body = 4 * (n - 1) * (n - 1) * (n - 1);
   Bonds planar, all_three;

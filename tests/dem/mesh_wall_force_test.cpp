@@ -4,11 +4,14 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "dem/bed.h"
 #include "dem/mesh_walls.h"
 #include "dem/model.h"
@@ -65,6 +68,42 @@ double max_abs(const std::vector<double>& a) {
   double m = 0;
   for (double x : a) m = std::max(m, std::fabs(x));
   return m;
+}
+
+// How deep a sphere of the soft test material gets into a floor at 25 m/s: 1.3 R (0.86 R
+// at 15 m/s). Against the analytic plane that is only an overlap (0.55 of 2 R, let
+// through by a bound of 1); against a mesh the sphere's centre would cross the face, where
+// the mesh loses the contact, so the step stops at d = 0.9 R with a diagnosis instead of
+// letting the sphere through.
+TEST(DemMeshWall, SphereAboutToPassThroughAMeshStopsTheRun) {
+  for (bool mesh : {false, true}) {
+    ModelSpec spec = test::one_material(1.0e6, 0.38, 2300, 0.5, 0.4, 0.1, 2e-6);
+    spec.max_overlap_fraction = 1.0;
+    spec.max_speed = 100.0;
+    if (!mesh) spec.planes.push_back({"floor", Vec3::Zero(), Vec3::UnitZ(), 0});
+    Model model(spec);
+    State s;
+    s.add_sphere(Vec3(0.01, 0.02, kR + 1e-4), kR, 2300, 0, Vec3(0, 0, -25.0));
+    MeshWalls walls;
+    if (mesh) walls.add(plane_mesh(8, 0.2), 0);
+    double deepest = 0.0;
+    try {
+      for (int k = 0; k < 2000; ++k) {
+        step(model, s, mesh ? &walls : nullptr);
+        deepest = std::max(deepest, 2.0 * s.max_overlap_fraction);
+      }
+      std::printf("analytic plane: deepest d/R %.4f\n", deepest);
+      EXPECT_FALSE(mesh) << "went through the mesh, deepest d/R " << deepest;
+      EXPECT_GT(deepest, 1.0) << "the plane lets the sphere sink past its radius";
+      EXPECT_GT(s.vz[0], 0.0) << "and throws it back";
+    } catch (const NumericalError& e) {
+      std::printf("mesh: stopped after d/R %.4f: %s\n", deepest, e.what());
+      EXPECT_TRUE(mesh) << e.what();
+      EXPECT_NE(std::string(e.what()).find("into a mesh wall"), std::string::npos) << e.what();
+      EXPECT_LE(deepest, 0.9);
+      EXPECT_GT(deepest, 0.8);
+    }
+  }
 }
 
 TEST(DemMeshWall, TriangulatedPlaneFeelsLikeAnalyticPlane) {
