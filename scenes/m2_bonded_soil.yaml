@@ -6,7 +6,7 @@
 # straw-straw is SPEC M3's calibrated rice-straw pair (the M2 straw is the same material).
 # With SPEC M2's set read this way (538,455 bonds, 17 per sphere) the soil is far stronger
 # than its soft contact (G 1.82 MPa) can push against: from t = 0.08 s, when the tine is in,
-# soil spheres sit 0.9 of their radius into its face and the run stops there (exit 3,
+# soil spheres reach 0.9 of their radius into its face and the run stops (t = 0.076 s, exit 3,
 # docs/bonds.md "SPEC M2's bonded soil"). Run before that limit existed, 0.6 s gave a
 # ringing draft of 1098 +- 554 N with 42 bonds broken, not trustworthy.
 #   tilth prepare scenes/m2_bonded_soil.yaml        (once: fills, settles, strews; 225 s)
