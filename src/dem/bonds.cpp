@@ -1,5 +1,6 @@
-// The bond force pass: ids -> current indices, one ParallelBond::update per bond (in
-// parallel, into per-bond scratch), then the loads added to the particles in bond order.
+// The bond force pass: ids -> current indices, ParallelBond::step of every bond in batches
+// of 32 (in parallel, into per-bond scratch), then the loads added to the particles in bond
+// order.
 #include "dem/bonds.h"
 
 #include <algorithm>

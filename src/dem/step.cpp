@@ -416,12 +416,12 @@ Kick make_kick(const Model& model, const State& s, double kick, double dt, bool 
   return q;
 }
 
-// Where a pass stands: overlap, worst contact, and (fused kick) displacement and trouble.
 // Largest d / (2 R) allowed against a mesh wall, whatever max_overlap_fraction says: the
 // mesh query sees a sphere only while its centre is in front of a face, so the overlap there
 // cannot pass d = R (0.5): a sphere pushed that deep would silently go through the part.
 constexpr double kMeshOverlapLimit = 0.45;
 
+// Where a pass stands: overlap, worst contact, and (fused kick) displacement and trouble.
 struct PassResult {
   double max_ov = 0.0;   // -, largest overlap fraction (pairs and planes)
   double mesh_ov = 0.0;  // -, largest d / (2 R) against a mesh wall
