@@ -3,14 +3,14 @@
 # in the middle by a nose moving down at 300 mm/min, with the calibrated bond set.
 # summary.json: signals."nose.soil_fz".max is the peak force on the nose (max_at_s when);
 # log.csv is the force-displacement curve (nose.angle: the nose's travel in m; nose.soil_fz).
-# Measured mean peak 2.75 N (30 samples); the original study's code gave 2.80 N. tilth:
-# 3.03 N at 10x the SPEC rate, 3.05 N at 30x, 3.17 N at 100x (docs/bonds.md, "The M3
+# Measured mean peak 2.75 N (30 samples); the original study's code gave 2.80 N. tilth at
+# the SPEC rate (the reference: 6.4e6 steps, 2.5 h on one core): 3.00 N (2.986 N as a
+# 0.5 mm running mean); at 10x 3.03 N, 30x 3.05 N, 100x 3.17 N (docs/bonds.md, "The M3
 # bending test"). For studies run the nose at 30x (9000 mm/min, ~9 min on one core): its
-# peak is within 0.7 % of 10x; 100x is 4.6 % off. The full rate (3.2 s simulated, 6.4e6
-# steps, about 2 h on one core) is the reference and has not been run yet. Density scaling
+# peak is 1.7 % above the reference (0.6 % smoothed); 100x is 5.6 % above. Density scaling
 # (bed.density_scale s, gravity on the bed / s) at the SPEC rate is the unscaled straw at
 # sqrt(s) x the rate, step for step: s = 900 with dt 1.5e-5 s gives the 30x figures at the
-# same cost, keeping the real rate and clock (s = 1e4: the 100x ones, 4.6 % off).
+# same cost, keeping the real rate and clock (s = 1e4: the 100x ones, 5.6 % off).
 #   tilth check scenes/m3_straw_bending.yaml                      (cost of the full-rate run)
 #   tilth run scenes/m3_straw_bending.yaml --set nose_speed=9000mm/min --threads 1   (30x)
 #   tilth run scenes/m3_straw_bending.yaml --set bed.density_scale=900 --set bed.dt=1.5e-5s
