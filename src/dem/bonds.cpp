@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "dem/clones.h"
+#include "dem/state_arrays.h"
 
 namespace tilth::dem {
 
@@ -67,28 +68,17 @@ void map_indices(const State& s, Bonds& bonds) {
   bonds.indices_valid = true;
 }
 
-// Raw restrict pointers for the vectorised update loop (through State& the compiler would
-// assume aliasing between the particle arrays and the bond arrays it writes).
+// The particle arrays and the bond arrays of the vectorised update loop (through State&
+// and Bonds& the compiler would assume aliasing between what it reads and writes).
 struct BondArrays {
-  const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *rad, *mass, *inertia;
+  StateArrays p;
   const std::uint32_t *ia, *ib;
   const std::uint16_t* kind;
   BondHistory* history;
   BondLoad* load;
   std::uint8_t* intact;
-  BondArrays(const State& s, Bonds& b)
-      : x(s.x.data()),
-        y(s.y.data()),
-        z(s.z.data()),
-        vx(s.vx.data()),
-        vy(s.vy.data()),
-        vz(s.vz.data()),
-        wx(s.wx.data()),
-        wy(s.wy.data()),
-        wz(s.wz.data()),
-        rad(s.radius.data()),
-        mass(s.mass.data()),
-        inertia(s.inertia.data()),
+  BondArrays(State& s, Bonds& b)
+      : p(s),
         ia(b.ia.data()),
         ib(b.ib.data()),
         kind(b.kind.data()),
@@ -129,28 +119,28 @@ template <bool Damped, bool Uniform>
   using bond_detail::V3;
   for (int k = 0; k < count; ++k) {
     const std::uint32_t i = a.ia[b0 + k], j = a.ib[b0 + k];
-    t.dx[k] = a.x[j] - a.x[i];
-    t.dy[k] = a.y[j] - a.y[i];
-    t.dz[k] = a.z[j] - a.z[i];
-    t.vax[k] = a.vx[i];
-    t.vay[k] = a.vy[i];
-    t.vaz[k] = a.vz[i];
-    t.vbx[k] = a.vx[j];
-    t.vby[k] = a.vy[j];
-    t.vbz[k] = a.vz[j];
-    t.wax[k] = a.wx[i];
-    t.way[k] = a.wy[i];
-    t.waz[k] = a.wz[i];
-    t.wbx[k] = a.wx[j];
-    t.wby[k] = a.wy[j];
-    t.wbz[k] = a.wz[j];
-    t.ra[k] = a.rad[i];
-    t.rb[k] = a.rad[j];
+    t.dx[k] = a.p.x[j] - a.p.x[i];
+    t.dy[k] = a.p.y[j] - a.p.y[i];
+    t.dz[k] = a.p.z[j] - a.p.z[i];
+    t.vax[k] = a.p.vx[i];
+    t.vay[k] = a.p.vy[i];
+    t.vaz[k] = a.p.vz[i];
+    t.vbx[k] = a.p.vx[j];
+    t.vby[k] = a.p.vy[j];
+    t.vbz[k] = a.p.vz[j];
+    t.wax[k] = a.p.wx[i];
+    t.way[k] = a.p.wy[i];
+    t.waz[k] = a.p.wz[i];
+    t.wbx[k] = a.p.wx[j];
+    t.wby[k] = a.p.wy[j];
+    t.wbz[k] = a.p.wz[j];
+    t.ra[k] = a.p.rad[i];
+    t.rb[k] = a.p.rad[j];
     if constexpr (Damped) {
-      t.ma[k] = a.mass[i];
-      t.mb[k] = a.mass[j];
-      t.ia[k] = a.inertia[i];
-      t.ib[k] = a.inertia[j];
+      t.ma[k] = a.p.mass[i];
+      t.mb[k] = a.p.mass[j];
+      t.ia[k] = a.p.inertia[i];
+      t.ib[k] = a.p.inertia[j];
     }
     const BondHistory& h = a.history[b0 + k];
     t.fn[k] = h.fn;

@@ -16,6 +16,7 @@
 #include "dem/liquid.h"
 #include "dem/mesh_walls.h"
 #include "dem/neighbour.h"
+#include "dem/state_arrays.h"
 #include "dem/timestep.h"
 
 namespace tilth::dem {
@@ -105,37 +106,6 @@ template <class Rolling, bool Uniform>
   return max_ov;
 }
 
-// Raw restrict pointers into the state for the hot loops: through State& the compiler would
-// reload every array's address after each store (possible aliasing) and not vectorise.
-struct Arrays {
-  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;  // m, m/s, rad/s (n)
-  double *fx, *fy, *fz, *tx, *ty, *tz;              // N, N m (n)
-  const double *rad, *mass, *inertia;               // m, kg, kg m^2 (n)
-  const std::uint16_t* mat;                         // (n)
-  const std::uint32_t* id;                          // (n)
-  explicit Arrays(State& s)
-      : x(s.x.data()),
-        y(s.y.data()),
-        z(s.z.data()),
-        vx(s.vx.data()),
-        vy(s.vy.data()),
-        vz(s.vz.data()),
-        wx(s.wx.data()),
-        wy(s.wy.data()),
-        wz(s.wz.data()),
-        fx(s.fx.data()),
-        fy(s.fy.data()),
-        fz(s.fz.data()),
-        tx(s.tx.data()),
-        ty(s.ty.data()),
-        tz(s.tz.data()),
-        rad(s.radius.data()),
-        mass(s.mass.data()),
-        inertia(s.inertia.data()),
-        mat(s.material.data()),
-        id(s.id.data()) {}
-};
-
 // Deepest sphere-sphere contact seen by a force pass when it exceeded the overlap bound
 // (named in the error message).
 struct Worst {
@@ -147,9 +117,10 @@ struct Worst {
 // row order; returns the largest d / (R_i + R_j) and records the deepest contact in `worst`
 // when it exceeds `bound`.
 template <class Rolling, bool Uniform>
-TILTH_DEM_CLONES double slab_pairs(const Arrays& a, NeighbourList& nl, const PairConstants* table,
-                                   std::size_t nm, double dt, double bound, std::uint32_t i0,
-                                   std::uint32_t i1, PairBatch& __restrict b, Worst& worst) {
+TILTH_DEM_CLONES double slab_pairs(const StateArrays& a, NeighbourList& nl,
+                                   const PairConstants* table, std::size_t nm, double dt,
+                                   double bound, std::uint32_t i0, std::uint32_t i1,
+                                   PairBatch& __restrict b, Worst& worst) {
   const double* __restrict x = a.x;
   const double* __restrict y = a.y;
   const double* __restrict z = a.z;
@@ -273,7 +244,7 @@ TILTH_DEM_CLONES double slab_pairs(const Arrays& a, NeighbourList& nl, const Pai
 // Sphere-plane forces (planes at rest) of the wall candidates [k0, k1), added after the
 // particle's sphere-sphere forces; returns the largest d / (2 R).
 template <class Rolling>
-double plane_range(const Model& model, const Arrays& a, NeighbourList& nl, std::size_t k0,
+double plane_range(const Model& model, const StateArrays& a, NeighbourList& nl, std::size_t k0,
                    std::size_t k1) {
   const auto& planes = model.planes();
   const double dt = model.dt();
@@ -328,8 +299,8 @@ struct Kick {
 
 // The three loop variants as separate loops (no branch inside: they vectorise).
 template <bool Drift, bool Ref, bool Clear>
-[[gnu::always_inline]] inline double kick_loop(const Arrays& a, const Kick& q, std::ptrdiff_t i0,
-                                               std::ptrdiff_t i1, int& bad) {
+[[gnu::always_inline]] inline double kick_loop(const StateArrays& a, const Kick& q,
+                                               std::ptrdiff_t i0, std::ptrdiff_t i1, int& bad) {
   double* __restrict x = a.x;
   double* __restrict y = a.y;
   double* __restrict z = a.z;
@@ -388,7 +359,7 @@ template <bool Drift, bool Ref, bool Clear>
   return disp2;
 }
 
-TILTH_DEM_CLONES double kick_range(const Arrays& a, const Kick& q, std::ptrdiff_t i0,
+TILTH_DEM_CLONES double kick_range(const StateArrays& a, const Kick& q, std::ptrdiff_t i0,
                                    std::ptrdiff_t i1, int& bad) {
   const bool drift = q.dt > 0.0, ref = q.x0 != nullptr;
   if (drift && ref && q.clear) return kick_loop<true, true, true>(a, q, i0, i1, bad);
@@ -439,7 +410,7 @@ struct PassResult {
 template <class Rolling, bool Uniform>
 PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
   NeighbourList& nl = s.nl;
-  const Arrays a(s);
+  const StateArrays a(s);
   const PairConstants* table = model.pair_table();
   const std::size_t nm = static_cast<std::size_t>(model.material_count());
   const double dt = model.dt();
@@ -587,7 +558,7 @@ PassResult forces(const Model& model, State& s, MeshWalls* meshes, bool zeroed, 
 // Kick and drift of every particle (static chunks); returns the largest squared
 // displacement since the last neighbour build and flags speed/NaN trouble in `bad`.
 double kick_drift(const Model& model, State& s, double kick, double dt, bool clear, int& bad) {
-  const Arrays a(s);
+  const StateArrays a(s);
   const Kick q = make_kick(model, s, kick, dt, clear);
   const auto n = static_cast<std::ptrdiff_t>(s.n);
   double disp2 = 0.0;
