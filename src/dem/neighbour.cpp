@@ -42,9 +42,7 @@ void save_history(State& s) {
   auto open = [](double a, double b, double c) { return a != 0.0 || b != 0.0 || c != 0.0; };
   const std::uint32_t* __restrict row = nl.row_start.data();
   const std::uint32_t* __restrict nbr = nl.nbr.data();
-  const double* __restrict sx = nl.sx.data();
-  const double* __restrict sy = nl.sy.data();
-  const double* __restrict sz = nl.sz.data();
+  const double* __restrict sp = nl.spring.data();
   // The particles the list was built for (later ones were appended after it).
   const std::size_t n_list = nl.row_start.size() - 1;
   std::size_t walls = 0;
@@ -60,7 +58,8 @@ void save_history(State& s) {
     const auto nth = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t i0 = n_list * t / nth, i1 = n_list * (t + 1) / nth;
     std::size_t c = 0;
-    for (std::size_t k = row[i0]; k < row[i1]; ++k) c += open(sx[k], sy[k], sz[k]);
+    for (std::size_t k = row[i0]; k < row[i1]; ++k)
+      c += open(sp[3 * k], sp[3 * k + 1], sp[3 * k + 2]);
     off[t + 1] = c;
 #pragma omp barrier
 #pragma omp single
@@ -83,12 +82,12 @@ void save_history(State& s) {
     std::size_t w = off[t];
     for (std::size_t i = i0; i < i1; ++i)
       for (std::uint32_t k = row[i]; k < row[i + 1]; ++k)
-        if (open(sx[k], sy[k], sz[k])) {
+        if (open(sp[3 * k], sp[3 * k + 1], sp[3 * k + 2])) {
           sa[w] = static_cast<std::uint32_t>(i);
           sb[w] = nbr[k];
-          ss[3 * w] = static_cast<float>(sx[k]);
-          ss[3 * w + 1] = static_cast<float>(sy[k]);
-          ss[3 * w + 2] = static_cast<float>(sz[k]);
+          ss[3 * w] = static_cast<float>(sp[3 * k]);
+          ss[3 * w + 1] = static_cast<float>(sp[3 * k + 1]);
+          ss[3 * w + 2] = static_cast<float>(sp[3 * k + 2]);
           ++w;
         }
   }
@@ -115,9 +114,7 @@ void restore_history(State& s, const std::uint32_t* new_of_old) {
   const float* __restrict hs = nl.saved_s.data();
   const std::uint32_t* __restrict row = nl.row_start.data();
   const std::uint32_t* __restrict nbr = nl.nbr.data();
-  double* __restrict sx = nl.sx.data();
-  double* __restrict sy = nl.sy.data();
-  double* __restrict sz = nl.sz.data();
+  double* __restrict sp = nl.spring.data();
   const auto count = static_cast<std::ptrdiff_t>(nl.saved_a.size());
   // Each saved contact names a different list entry: the contacts restore in parallel.
 #pragma omp parallel for schedule(static) if (count >= 4096)
@@ -150,9 +147,9 @@ void restore_history(State& s, const std::uint32_t* new_of_old) {
     }
     for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
       if (nbr[k] == j) {
-        sx[k] = sign * h[0];
-        sy[k] = sign * h[1];
-        sz[k] = sign * h[2];
+        sp[3 * k] = sign * h[0];
+        sp[3 * k + 1] = sign * h[1];
+        sp[3 * k + 2] = sign * h[2];
         break;
       }
     }
@@ -340,19 +337,6 @@ void rebuild_neighbours(const Model& model, State& s) {
   for (std::uint32_t& k : nl.index_of_id)
     if (k != kNone) k = nl.cell_of[k];
 
-  // Forward cell offsets: the 13 of the 26 neighbours with a larger linear index.
-  int fwd[13][3];
-  int nf = 0;
-  for (int dx = -1; dx <= 1; ++dx)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dz = -1; dz <= 1; ++dz)
-        if ((dx * 3 + dy) * 3 + dz > 0) {
-          fwd[nf][0] = dx;
-          fwd[nf][1] = dy;
-          fwd[nf][2] = dz;
-          ++nf;
-        }
-
   nl.row_start.resize(n + 1);
   {
     // Why per-thread buffers: threads take contiguous ranges of x-slabs, each writes its
@@ -382,29 +366,33 @@ void rebuild_neighbours(const Model& model, State& s) {
       std::uint32_t* out = buf.data();
       std::size_t cap = buf.size();
       std::size_t cnt = 0;
-      std::size_t cj[13];
       for (std::size_t ix = ix0; ix < ix1; ++ix)
         for (std::size_t iy = 0; iy < gy; ++iy)
           for (std::size_t iz = 0; iz < gz; ++iz) {
             const std::size_t c = (ix * gy + iy) * gz + iz;
             if (cs[c] == cs[c + 1]) continue;
-            // Forward neighbour cells inside the grid, and how many particles they hold.
+            // The 13 forward neighbour cells (larger linear index) as 5 index ranges: cells
+            // iz-1 .. iz+1 of one (ix, iy) column are consecutive, so each forward column is
+            // one range. Why: a loop per cell of ~1.5 particles mispredicts its exit at
+            // almost every cell; five longer loops mispredict five times. Same pairs, same
+            // order as cell by cell.
+            const std::size_t z0 = iz > 0 ? iz - 1 : 0, z1 = std::min(iz + 2, gz);
             int nc = 0;
-            std::size_t bound = cs[c + 1] - cs[c];
-            for (int f = 0; f < nf; ++f) {
-              const auto jx = static_cast<std::ptrdiff_t>(ix) + fwd[f][0];
-              const auto jy = static_cast<std::ptrdiff_t>(iy) + fwd[f][1];
-              const auto jz = static_cast<std::ptrdiff_t>(iz) + fwd[f][2];
-              if (jx < 0 || jy < 0 || jz < 0 || jx >= static_cast<std::ptrdiff_t>(gx) ||
-                  jy >= static_cast<std::ptrdiff_t>(gy) || jz >= static_cast<std::ptrdiff_t>(gz))
-                continue;
-              const auto k = static_cast<std::size_t>((jx * static_cast<std::ptrdiff_t>(gy) + jy) *
-                                                          static_cast<std::ptrdiff_t>(gz) +
-                                                      jz);
-              if (cs[k] == cs[k + 1]) continue;
-              cj[nc++] = k;
-              bound += cs[k + 1] - cs[k];
+            // Own cell after i and the one above it (lo_j[0] is set per particle), then
+            // (0, +1, *), then (+1, -1 .. +1, *).
+            std::size_t lo_j[5], hi_j[5];
+            lo_j[nc] = cs[c];
+            hi_j[nc++] = cs[(ix * gy + iy) * gz + z1];
+            for (int d = 0; d < 4; ++d) {
+              const std::size_t jx = ix + (d == 0 ? 0 : 1);
+              const std::ptrdiff_t jy = static_cast<std::ptrdiff_t>(iy) + (d == 0 ? 1 : d - 2);
+              if (jx >= gx || jy < 0 || jy >= static_cast<std::ptrdiff_t>(gy)) continue;
+              const std::size_t col = (jx * gy + static_cast<std::size_t>(jy)) * gz;
+              lo_j[nc] = cs[col + z0];
+              hi_j[nc++] = cs[col + z1];
             }
+            std::size_t bound = 0;
+            for (int f = 0; f < nc; ++f) bound += hi_j[f] - lo_j[f];
             for (std::uint32_t i = cs[c]; i < cs[c + 1]; ++i) {
               if (cnt + bound > cap) {
                 buf.resize(std::max(cnt + bound, cap + cap / 4));
@@ -413,14 +401,9 @@ void rebuild_neighbours(const Model& model, State& s) {
               }
               rs[i] = static_cast<std::uint32_t>(cnt);
               const double xi = px[i], yi = py[i], zi = pz[i], ri = pr[i] + skin;
-              for (std::uint32_t j = i + 1; j < cs[c + 1]; ++j) {
-                const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
-                const double cut = ri + pr[j];
-                out[cnt] = j;  // branch-free: the slot counts only if within the cut-off
-                cnt += dx * dx + dy * dy + dz * dz < cut * cut ? 1u : 0u;
-              }
+              lo_j[0] = i + 1;
               for (int f = 0; f < nc; ++f)
-                for (std::uint32_t j = cs[cj[f]]; j < cs[cj[f] + 1]; ++j) {
+                for (auto j = static_cast<std::uint32_t>(lo_j[f]); j < hi_j[f]; ++j) {
                   const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
                   const double cut = ri + pr[j];
                   out[cnt] = j;  // branch-free: the slot counts only if within the cut-off
@@ -449,10 +432,8 @@ void rebuild_neighbours(const Model& model, State& s) {
   nl.row_start[n] = static_cast<std::uint32_t>(nl.pairs);
   if (!s.body.empty()) drop_clump_internal_pairs(s);
   const std::size_t m = nl.pairs;
-  for (auto* v : {&nl.sx, &nl.sy, &nl.sz}) {
-    if (v->capacity() < m) v->reserve(m + m / 8);  // grow by an eighth, not doubling
-    v->assign(m, 0.0);
-  }
+  if (nl.spring.capacity() < 3 * m) nl.spring.reserve(3 * (m + m / 8));  // by an eighth
+  nl.spring.assign(3 * m, 0.0);
 
   // Slabs: one x-layer of cells each; pairs of slab s reach only slabs s and s + 1.
   nl.slab_start.resize(gx + 1);

@@ -82,10 +82,9 @@ std::size_t cap(const V& v) {
 
 std::size_t State::bytes() const {
   std::size_t b = 0;
-  for (const auto* v :
-       {&x,     &y,     &z,     &vx,     &vy,     &vz,     &wx,        &wy,   &wz,
-        &fx,    &fy,    &fz,    &tx,     &ty,     &tz,     &radius,    &mass, &inertia,
-        &nl.sx, &nl.sy, &nl.sz, &nl.wsx, &nl.wsy, &nl.wsz, &nl.scratch})
+  for (const auto* v : {&x,    &y,       &z,         &vx,     &vy,     &vz,     &wx,        &wy,
+                        &wz,   &fx,      &fy,        &fz,     &tx,     &ty,     &tz,        &radius,
+                        &mass, &inertia, &nl.spring, &nl.wsx, &nl.wsy, &nl.wsz, &nl.scratch})
     b += cap(*v);
   b += cap(material) + cap(id) + cap(body) + clumps.bytes() + cap(nl.wall_w);
   for (const auto* v : {&nl.row_start, &nl.nbr, &nl.slab_start, &nl.wall_p, &nl.cell_of,

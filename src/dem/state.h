@@ -17,15 +17,17 @@ namespace tilth::dem {
 // Rebuilt by neighbour.cpp when a particle moved more than skin/2; history survives the
 // rebuild keyed by particle ids.
 struct NeighbourList {
-  double skin = 0.0;                      // m
-  double cell = 0.0;                      // m, grid cell edge (>= 2 r_max + skin)
-  Vec3 grid_lo = Vec3::Zero();            // m, corner of cell (0, 0, 0)
-  std::size_t gx = 0, gy = 0, gz = 0;     // grid cells per axis; cell id (ix gy + iy) gz + iz
-  double r_max = 0.0;                     // m, largest radius at the last build
-  std::vector<std::uint32_t> row_start;   // first pair of particle i (n + 1)
-  std::vector<std::uint32_t> nbr;         // j of each pair (pairs; capacity may be larger)
-  std::size_t pairs = 0;                  // pairs in the list
-  std::vector<double> sx, sy, sz;         // m, tangential displacement of each pair (pairs)
+  double skin = 0.0;                     // m
+  double cell = 0.0;                     // m, grid cell edge (>= 2 r_max + skin)
+  Vec3 grid_lo = Vec3::Zero();           // m, corner of cell (0, 0, 0)
+  std::size_t gx = 0, gy = 0, gz = 0;    // grid cells per axis; cell id (ix gy + iy) gz + iz
+  double r_max = 0.0;                    // m, largest radius at the last build
+  std::vector<std::uint32_t> row_start;  // first pair of particle i (n + 1)
+  std::vector<std::uint32_t> nbr;        // j of each pair (pairs; capacity may be larger)
+  std::size_t pairs = 0;                 // pairs in the list
+  // m, tangential displacement of each pair, 3 per pair (x, y, z; 3 pairs). Why interleaved:
+  // the force pass reads and writes all three of a pair together (one line, one pointer).
+  std::vector<double> spring;
   std::vector<std::uint32_t> slab_start;  // first particle of each x-slab (slabs + 1)
   std::vector<float> x0, y0, z0;          // m, positions at the last build (n)
   // Plane-wall candidates: particle within r + skin of plane (wall pairs).

@@ -135,9 +135,7 @@ TILTH_DEM_CLONES double slab_pairs(const StateArrays& a, NeighbourList& nl,
   const std::uint16_t* __restrict mat = a.mat;
   const std::uint32_t* __restrict row = nl.row_start.data();
   const std::uint32_t* __restrict nbr = nl.nbr.data();
-  double* __restrict sx = nl.sx.data();
-  double* __restrict sy = nl.sy.data();
-  double* __restrict sz = nl.sz.data();
+  double* __restrict sp = nl.spring.data();
   double* __restrict fx = a.fx;
   double* __restrict fy = a.fy;
   double* __restrict fz = a.fz;
@@ -164,9 +162,9 @@ TILTH_DEM_CLONES double slab_pairs(const StateArrays& a, NeighbourList& nl,
     }
     for (int k = 0; k < count; ++k) {
       const std::uint32_t i = b.i[k], j = b.j[k], p = b.p[k];
-      sx[p] = b.sx[k];
-      sy[p] = b.sy[k];
-      sz[p] = b.sz[k];
+      sp[3 * p] = b.sx[k];
+      sp[3 * p + 1] = b.sy[k];
+      sp[3 * p + 2] = b.sz[k];
       fx[i] += b.fx[k];
       fy[i] += b.fy[k];
       fz[i] += b.fz[k];
@@ -183,7 +181,9 @@ TILTH_DEM_CLONES double slab_pairs(const StateArrays& a, NeighbourList& nl,
     count = 0;
   };
   for (std::uint32_t i = i0; i < i1; ++i) {
-    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i];
+    // The row particle's values once per row (in registers, not reloaded per pair).
+    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i], mi = mass[i];
+    const double vxi = vx[i], vyi = vy[i], vzi = vz[i], wxi = wx[i], wyi = wy[i], wzi = wz[i];
     const PairConstants* prow = table + mat[i] * nm;
     for (std::uint32_t p = row[i]; p < row[i + 1]; ++p) {
       const std::uint32_t j = nbr[p];
@@ -194,26 +194,26 @@ TILTH_DEM_CLONES double slab_pairs(const StateArrays& a, NeighbourList& nl,
       // spheres touch (about a third of the list does not: a branch there mispredicts).
       // An open pair's history is zeroed here; a touching pair's is rewritten by flush().
       const bool touch = r2 < rs * rs;
-      const double hx = sx[p], hy = sy[p], hz = sz[p];
+      const double hx = sp[3 * p], hy = sp[3 * p + 1], hz = sp[3 * p + 2];
       // An integer mask, not a select: the compiler turns a select back into a branch.
       const std::uint64_t keep = 0 - static_cast<std::uint64_t>(touch);
-      sx[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hx) & keep);
-      sy[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hy) & keep);
-      sz[p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hz) & keep);
+      sp[3 * p] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hx) & keep);
+      sp[3 * p + 1] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hy) & keep);
+      sp[3 * p + 2] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(hz) & keep);
       b.dx[count] = dx;
       b.dy[count] = dy;
       b.dz[count] = dz;
       b.r2[count] = r2;
       b.ri[count] = ri;
       b.rj[count] = rad[j];
-      b.mi[count] = mass[i];
+      b.mi[count] = mi;
       b.mj[count] = mass[j];
-      b.vx[count] = vx[i] - vx[j];
-      b.vy[count] = vy[i] - vy[j];
-      b.vz[count] = vz[i] - vz[j];
-      b.wix[count] = wx[i];
-      b.wiy[count] = wy[i];
-      b.wiz[count] = wz[i];
+      b.vx[count] = vxi - vx[j];
+      b.vy[count] = vyi - vy[j];
+      b.vz[count] = vzi - vz[j];
+      b.wix[count] = wxi;
+      b.wiy[count] = wyi;
+      b.wiz[count] = wzi;
       b.wjx[count] = wx[j];
       b.wjy[count] = wy[j];
       b.wjz[count] = wz[j];
