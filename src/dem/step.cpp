@@ -417,6 +417,7 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
   const double bound = model.spec().max_overlap_fraction;
   const auto nslab = static_cast<std::ptrdiff_t>(nl.slab_start.size()) - 1;
   const std::uint32_t* slab = nl.slab_start.data();
+  const std::uint32_t* row = nl.row_start.data();
   const std::uint32_t* wall_begin = nl.wall_p.data();
   const std::uint32_t* wall_end = wall_begin + nl.wall_p.size();
   // Planes, then the kick, of the particles of slab sl (all their pair forces are in).
@@ -439,9 +440,25 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
   {
     PairBatch b;  // per thread, on the stack: no allocation in the step
     Worst worst;
+    const auto t = static_cast<std::uint64_t>(omp_get_thread_num());
+    const auto nth = static_cast<std::uint64_t>(omp_get_num_threads());
     for (std::ptrdiff_t phase = 0; phase < 2; ++phase) {
-#pragma omp for schedule(dynamic, 1)
-      for (std::ptrdiff_t ks = 0; ks < (nslab - phase + 1) / 2; ++ks) {
+      // Each thread takes one contiguous block of the phase's slabs, the blocks balanced by
+      // work (pairs + particles). Why not dynamic scheduling: a thread then finds the
+      // particles of its odd slabs in its own cache from the even phase (dynamic, 1 was
+      // measured 6 % slower on the dense bed); the weights keep uneven beds balanced.
+      const std::ptrdiff_t nk = (nslab - phase + 1) / 2;
+      auto weight = [&](std::ptrdiff_t ks) -> std::uint64_t {
+        const std::ptrdiff_t sl = 2 * ks + phase;
+        return std::uint64_t{row[slab[sl + 1]] - row[slab[sl]]} + (slab[sl + 1] - slab[sl]);
+      };
+      std::uint64_t total = 0;
+      for (std::ptrdiff_t ks = 0; ks < nk; ++ks) total += weight(ks);
+      std::uint64_t before = 0;  // weight of the phase's slabs before ks
+      for (std::ptrdiff_t ks = 0; ks < nk; before += weight(ks), ++ks) {
+        // Owner: the thread whose share of the total this slab starts in (non-decreasing).
+        const std::uint64_t owner = total == 0 ? 0 : std::min(nth - 1, before * nth / total);
+        if (owner != t) continue;
         const std::ptrdiff_t sl = 2 * ks + phase;
         max_ov = std::max(max_ov, slab_pairs<Rolling, Uniform>(a, nl, table, nm, dt, bound,
                                                                slab[sl], slab[sl + 1], b, worst));
@@ -451,6 +468,7 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
           if (sl + 1 < nslab) finish(sl + 1, max_ov, disp2, bad);
         }
       }
+#pragma omp barrier
     }
 #pragma omp critical(tilth_dem_worst)
     if (worst.ov > res.worst.ov) res.worst = worst;
