@@ -141,15 +141,18 @@ TEST(DemBox, ResultsIndependentOfThreadCount) {
     return s;
   };
   const State a = run(1);
-  const State b = run(2);
+  // 3 threads (more than this machine's cores): the slab blocks split unevenly.
+  for (int threads : {2, 3}) {
+    const State b = run(threads);
+    ASSERT_GT(a.n, 4096u);  // large enough for the parallel path
+    ASSERT_EQ(a.n, b.n);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.n; ++i)
+      differ += (a.id[i] != b.id[i] || a.x[i] != b.x[i] || a.z[i] != b.z[i] || a.vx[i] != b.vx[i] ||
+                 a.wy[i] != b.wy[i]);
+    EXPECT_EQ(differ, 0u) << "particles differing bitwise between 1 and " << threads << " threads";
+  }
   omp_set_num_threads(2);
-  ASSERT_GT(a.n, 4096u);  // large enough for the parallel path
-  ASSERT_EQ(a.n, b.n);
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < a.n; ++i)
-    differ += (a.id[i] != b.id[i] || a.x[i] != b.x[i] || a.z[i] != b.z[i] || a.vx[i] != b.vx[i] ||
-               a.wy[i] != b.wy[i]);
-  EXPECT_EQ(differ, 0u) << "particles differing bitwise between 1 and 2 threads";
   EXPECT_GT(a.nl.builds, 1u);
 }
 
