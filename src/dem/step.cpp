@@ -241,14 +241,83 @@ TILTH_DEM_CLONES double slab_pairs(const StateArrays& a, NeighbourList& nl,
   return max_ov;
 }
 
-// Sphere-plane forces (planes at rest) of the wall candidates [k0, k1), added after the
-// particle's sphere-sphere forces; returns the largest d / (2 R).
+// Sphere-plane contacts gathered for one vectorised force loop, as PairBatch.
+struct PlaneBatch {
+  double d[kBatch], nx[kBatch], ny[kBatch], nz[kBatch];  // m, overlap; normal into the wall
+  double vx[kBatch], vy[kBatch], vz[kBatch];             // m/s, sphere velocity
+  double wx[kBatch], wy[kBatch], wz[kBatch];             // rad/s
+  double ri[kBatch], mi[kBatch];                         // m, kg
+  double sx[kBatch], sy[kBatch], sz[kBatch];             // m, history in/out
+  double e_star[kBatch], g_star[kBatch], damp[kBatch], tdr[kBatch], mu[kBatch], mu_r[kBatch];
+  double fx[kBatch], fy[kBatch], fz[kBatch], tx[kBatch], ty[kBatch], tz[kBatch];  // on i
+  double ov[kBatch];                                                              // -, d / (2 R)
+  std::uint32_t i[kBatch], k[kBatch];
+};
+
+// The force loop of a plane batch: the operations of the scalar law, contact by contact.
 template <class Rolling>
-double plane_range(const Model& model, const StateArrays& a, NeighbourList& nl, std::size_t k0,
-                   std::size_t k1) {
+[[gnu::always_inline]] inline void plane_batch_forces(PlaneBatch& __restrict b, int count,
+                                                      double dt, const PairConstants& base) {
+  for (int c = 0; c < count; ++c) {
+    const double n[3] = {b.nx[c], b.ny[c], b.nz[c]};
+    const double d = b.d[c], ri = b.ri[c];
+    const double wxi = b.wx[c], wyi = b.wy[c], wzi = b.wz[c];
+    const double ai = ri - 0.5 * d;  // lever arm to the middle of the overlap
+    const double v[3] = {b.vx[c] + ai * (wyi * n[2] - wzi * n[1]),
+                         b.vy[c] + ai * (wzi * n[0] - wxi * n[2]),
+                         b.vz[c] + ai * (wxi * n[1] - wyi * n[0])};
+    const double w[3] = {wxi, wyi, wzi};
+    double h[3] = {b.sx[c], b.sy[c], b.sz[c]};
+    PairConstants pc = base;
+    pc.e_star = b.e_star[c];
+    pc.g_star = b.g_star[c];
+    pc.damp = b.damp[c];
+    pc.t_damp_ratio = b.tdr[c];
+    pc.friction = b.mu[c];
+    pc.rolling_friction = b.mu_r[c];
+    ContactResult r;
+    contact_force<Rolling>(pc, d, ri, b.mi[c], n, v, w, dt, h, r);
+    b.sx[c] = h[0];
+    b.sy[c] = h[1];
+    b.sz[c] = h[2];
+    b.fx[c] = r.f[0];
+    b.fy[c] = r.f[1];
+    b.fz[c] = r.f[2];
+    b.tx[c] = ai * r.tt[0] + ri * r.mr[0];
+    b.ty[c] = ai * r.tt[1] + ri * r.mr[1];
+    b.tz[c] = ai * r.tt[2] + ri * r.mr[2];
+    b.ov[c] = 0.5 * d / ri;
+  }
+}
+
+// Sphere-plane forces (planes at rest) of the wall candidates [k0, k1), added after the
+// particle's sphere-sphere forces in candidate order; returns the largest d / (2 R).
+// Why batched: the scalar law per candidate was 3 % of a dense-bed step.
+template <class Rolling>
+TILTH_DEM_CLONES double plane_range(const Model& model, const StateArrays& a, NeighbourList& nl,
+                                    std::size_t k0, std::size_t k1, PlaneBatch& __restrict b) {
   const auto& planes = model.planes();
   const double dt = model.dt();
+  const PairConstants& base = model.pair_table()[0];
   double max_ov = 0.0;
+  int count = 0;
+  auto flush = [&]() __attribute__((always_inline)) {
+    plane_batch_forces<Rolling>(b, count, dt, base);
+    for (int c = 0; c < count; ++c) {
+      const std::uint32_t i = b.i[c], k = b.k[c];
+      nl.wsx[k] = b.sx[c];
+      nl.wsy[k] = b.sy[c];
+      nl.wsz[k] = b.sz[c];
+      a.fx[i] += b.fx[c];
+      a.fy[i] += b.fy[c];
+      a.fz[i] += b.fz[c];
+      a.tx[i] += b.tx[c];
+      a.ty[i] += b.ty[c];
+      a.tz[i] += b.tz[c];
+      max_ov = std::max(max_ov, b.ov[c]);
+    }
+    count = 0;
+  };
   for (std::size_t k = k0; k < k1; ++k) {
     const std::uint32_t i = nl.wall_p[k];
     const PlaneWall& pw = planes[nl.wall_w[k]];
@@ -262,27 +331,33 @@ double plane_range(const Model& model, const StateArrays& a, NeighbourList& nl, 
       continue;
     }
     // Body 1 the sphere, body 2 the wall: n points from the sphere into the wall.
-    const double n[3] = {-pw.normal.x(), -pw.normal.y(), -pw.normal.z()};
-    const double wxi = a.wx[i], wyi = a.wy[i], wzi = a.wz[i];
-    const double ai = ri - 0.5 * d;  // lever arm to the middle of the overlap
-    const double v[3] = {a.vx[i] + ai * (wyi * n[2] - wzi * n[1]),
-                         a.vy[i] + ai * (wzi * n[0] - wxi * n[2]),
-                         a.vz[i] + ai * (wxi * n[1] - wyi * n[0])};
-    const double w[3] = {wxi, wyi, wzi};
-    double h[3] = {nl.wsx[k], nl.wsy[k], nl.wsz[k]};
-    ContactResult c;
-    contact_force<Rolling>(model.pair(a.mat[i], pw.material), d, ri, a.mass[i], n, v, w, dt, h, c);
-    nl.wsx[k] = h[0];
-    nl.wsy[k] = h[1];
-    nl.wsz[k] = h[2];
-    a.fx[i] += c.f[0];
-    a.fy[i] += c.f[1];
-    a.fz[i] += c.f[2];
-    a.tx[i] += ai * c.tt[0] + ri * c.mr[0];
-    a.ty[i] += ai * c.tt[1] + ri * c.mr[1];
-    a.tz[i] += ai * c.tt[2] + ri * c.mr[2];
-    max_ov = std::max(max_ov, 0.5 * d / ri);
+    b.d[count] = d;
+    b.nx[count] = -pw.normal.x();
+    b.ny[count] = -pw.normal.y();
+    b.nz[count] = -pw.normal.z();
+    b.vx[count] = a.vx[i];
+    b.vy[count] = a.vy[i];
+    b.vz[count] = a.vz[i];
+    b.wx[count] = a.wx[i];
+    b.wy[count] = a.wy[i];
+    b.wz[count] = a.wz[i];
+    b.ri[count] = ri;
+    b.mi[count] = a.mass[i];
+    b.sx[count] = nl.wsx[k];
+    b.sy[count] = nl.wsy[k];
+    b.sz[count] = nl.wsz[k];
+    const PairConstants& pc = model.pair(a.mat[i], pw.material);
+    b.e_star[count] = pc.e_star;
+    b.g_star[count] = pc.g_star;
+    b.damp[count] = pc.damp;
+    b.tdr[count] = pc.t_damp_ratio;
+    b.mu[count] = pc.friction;
+    b.mu_r[count] = pc.rolling_friction;
+    b.i[count] = i;
+    b.k[count] = static_cast<std::uint32_t>(k);
+    if (++count == kBatch) flush();
   }
+  if (count > 0) flush();
   return max_ov;
 }
 
@@ -421,13 +496,13 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
   const std::uint32_t* wall_begin = nl.wall_p.data();
   const std::uint32_t* wall_end = wall_begin + nl.wall_p.size();
   // Planes, then the kick, of the particles of slab sl (all their pair forces are in).
-  auto finish = [&](std::ptrdiff_t sl, double& ov, double& disp2, int& bad) {
+  auto finish = [&](std::ptrdiff_t sl, double& ov, double& disp2, int& bad, PlaneBatch& pb) {
     const std::uint32_t i0 = slab[sl], i1 = slab[sl + 1];
     const auto k0 =
         static_cast<std::size_t>(std::lower_bound(wall_begin, wall_end, i0) - wall_begin);
     const auto k1 =
         static_cast<std::size_t>(std::lower_bound(wall_begin, wall_end, i1) - wall_begin);
-    ov = std::max(ov, plane_range<Rolling>(model, a, nl, k0, k1));
+    ov = std::max(ov, plane_range<Rolling>(model, a, nl, k0, k1, pb));
     if (kick) disp2 = std::max(disp2, kick_range(a, *kick, i0, i1, bad));
   };
   PassResult res;
@@ -439,6 +514,7 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
               : bad) if (static_cast <std::ptrdiff_t>(s.n) >= kParallelMin)
   {
     PairBatch b;  // per thread, on the stack: no allocation in the step
+    PlaneBatch pb;
     Worst worst;
     const auto t = static_cast<std::uint64_t>(omp_get_thread_num());
     const auto nth = static_cast<std::uint64_t>(omp_get_num_threads());
@@ -463,9 +539,9 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
         max_ov = std::max(max_ov, slab_pairs<Rolling, Uniform>(a, nl, table, nm, dt, bound,
                                                                slab[sl], slab[sl + 1], b, worst));
         if (phase == 1) {
-          if (sl == 1) finish(0, max_ov, disp2, bad);
-          finish(sl, max_ov, disp2, bad);
-          if (sl + 1 < nslab) finish(sl + 1, max_ov, disp2, bad);
+          if (sl == 1) finish(0, max_ov, disp2, bad, pb);
+          finish(sl, max_ov, disp2, bad, pb);
+          if (sl + 1 < nslab) finish(sl + 1, max_ov, disp2, bad, pb);
         }
       }
 #pragma omp barrier
@@ -473,7 +549,10 @@ PassResult pair_pass(const Model& model, State& s, const Kick* kick) {
 #pragma omp critical(tilth_dem_worst)
     if (worst.ov > res.worst.ov) res.worst = worst;
   }
-  if (nslab == 1) finish(0, max_ov, disp2, bad);
+  if (nslab == 1) {
+    PlaneBatch pb;
+    finish(0, max_ov, disp2, bad, pb);
+  }
   res.max_ov = max_ov;
   res.disp2 = disp2;
   res.bad = bad;
