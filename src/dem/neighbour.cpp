@@ -433,7 +433,15 @@ void rebuild_neighbours(const Model& model, State& s) {
   if (!s.body.empty()) drop_clump_internal_pairs(s);
   const std::size_t m = nl.pairs;
   if (nl.spring.capacity() < 3 * m) nl.spring.reserve(3 * (m + m / 8));  // by an eighth
-  nl.spring.assign(3 * m, 0.0);
+  nl.spring.resize(3 * m);
+  {
+    // Zeroed by all threads: the serial fill (memset) was 1 % of a 2-thread dense-bed
+    // profile, with the other thread idle meanwhile.
+    double* __restrict sp = nl.spring.data();
+    const auto ns = static_cast<std::ptrdiff_t>(3 * m);
+#pragma omp parallel for simd schedule(static) if (ns >= 3 * 4096)
+    for (std::ptrdiff_t k = 0; k < ns; ++k) sp[k] = 0.0;
+  }
 
   // Slabs: one x-layer of cells each; pairs of slab s reach only slabs s and s + 1.
   nl.slab_start.resize(gx + 1);
