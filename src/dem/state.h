@@ -25,8 +25,9 @@ struct NeighbourList {
   std::vector<std::uint32_t> row_start;  // first pair of particle i (n + 1)
   std::vector<std::uint32_t> nbr;        // j of each pair (pairs; capacity may be larger)
   std::size_t pairs = 0;                 // pairs in the list
-  // m, tangential displacement of each pair, 3 per pair (x, y, z; 3 pairs). Why interleaved:
-  // the force pass reads and writes all three of a pair together (one line, one pointer).
+  // m, tangential displacement of each pair: x, y, z of pair p at 3p, 3p + 1, 3p + 2 (3 x
+  // pairs). Why interleaved: the force pass reads and writes the three together (one line,
+  // one pointer).
   std::vector<double> spring;
   std::vector<std::uint32_t> slab_start;  // first particle of each x-slab (slabs + 1)
   std::vector<float> x0, y0, z0;          // m, positions at the last build (n)

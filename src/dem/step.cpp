@@ -30,6 +30,29 @@ constexpr std::ptrdiff_t kParallelMin = 4096;
 // branches and contiguous inputs, so it vectorises and independent contacts overlap.
 constexpr int kBatch = 64;
 
+// The pair constants of each contact of a batch (copied: the force loop then reads plain
+// arrays, and vectorises).
+struct BatchConstants {
+  double e_star[kBatch], g_star[kBatch], damp[kBatch], tdr[kBatch], mu[kBatch], mu_r[kBatch];
+  void put(int k, const PairConstants& pc) {
+    e_star[k] = pc.e_star;
+    g_star[k] = pc.g_star;
+    damp[k] = pc.damp;
+    tdr[k] = pc.t_damp_ratio;
+    mu[k] = pc.friction;
+    mu_r[k] = pc.rolling_friction;
+  }
+  // pc with the contact's constants in place of its own.
+  void take(int k, PairConstants& pc) const {
+    pc.e_star = e_star[k];
+    pc.g_star = g_star[k];
+    pc.damp = damp[k];
+    pc.t_damp_ratio = tdr[k];
+    pc.friction = mu[k];
+    pc.rolling_friction = mu_r[k];
+  }
+};
+
 struct PairBatch {
   // Inputs, gathered from the particle arrays.
   double dx[kBatch], dy[kBatch], dz[kBatch], r2[kBatch];  // m, m^2: x_j - x_i
@@ -38,8 +61,7 @@ struct PairBatch {
   double wix[kBatch], wiy[kBatch], wiz[kBatch];           // rad/s
   double wjx[kBatch], wjy[kBatch], wjz[kBatch];           // rad/s
   double sx[kBatch], sy[kBatch], sz[kBatch];              // m, history in/out
-  // Pair constants of each contact (copied: the force loop then reads plain arrays).
-  double e_star[kBatch], g_star[kBatch], damp[kBatch], tdr[kBatch], mu[kBatch], mu_r[kBatch];
+  BatchConstants pcs;  // pair constants of each contact (unused with one material)
   // Outputs.
   double fx[kBatch], fy[kBatch], fz[kBatch];     // N, on i
   double tix[kBatch], tiy[kBatch], tiz[kBatch];  // N m, on i
@@ -78,12 +100,7 @@ template <class Rolling, bool Uniform>
     double h[3] = {b.sx[k], b.sy[k], b.sz[k]};
     PairConstants pc = uni;
     if constexpr (!Uniform) {
-      pc.e_star = b.e_star[k];
-      pc.g_star = b.g_star[k];
-      pc.damp = b.damp[k];
-      pc.t_damp_ratio = b.tdr[k];
-      pc.friction = b.mu[k];
-      pc.rolling_friction = b.mu_r[k];
+      b.pcs.take(k, pc);
     }
     ContactResult c;
     contact_force<Rolling>(pc, d, r_star, m_star, n, v, w, dt, h, c);
@@ -221,13 +238,7 @@ TILTH_DEM_CLONES double slab_pairs(const StateArrays& a, NeighbourList& nl,
       b.sy[count] = hy;
       b.sz[count] = hz;
       if constexpr (!Uniform) {
-        const PairConstants& pc = prow[mat[j]];
-        b.e_star[count] = pc.e_star;
-        b.g_star[count] = pc.g_star;
-        b.damp[count] = pc.damp;
-        b.tdr[count] = pc.t_damp_ratio;
-        b.mu[count] = pc.friction;
-        b.mu_r[count] = pc.rolling_friction;
+        b.pcs.put(count, prow[mat[j]]);
       }
       b.i[count] = i;
       b.j[count] = j;
@@ -248,7 +259,7 @@ struct PlaneBatch {
   double wx[kBatch], wy[kBatch], wz[kBatch];             // rad/s
   double ri[kBatch], mi[kBatch];                         // m, kg
   double sx[kBatch], sy[kBatch], sz[kBatch];             // m, history in/out
-  double e_star[kBatch], g_star[kBatch], damp[kBatch], tdr[kBatch], mu[kBatch], mu_r[kBatch];
+  BatchConstants pcs;
   double fx[kBatch], fy[kBatch], fz[kBatch], tx[kBatch], ty[kBatch], tz[kBatch];  // on i
   double ov[kBatch];                                                              // -, d / (2 R)
   std::uint32_t i[kBatch], k[kBatch];
@@ -269,12 +280,7 @@ template <class Rolling>
     const double w[3] = {wxi, wyi, wzi};
     double h[3] = {b.sx[c], b.sy[c], b.sz[c]};
     PairConstants pc = base;
-    pc.e_star = b.e_star[c];
-    pc.g_star = b.g_star[c];
-    pc.damp = b.damp[c];
-    pc.t_damp_ratio = b.tdr[c];
-    pc.friction = b.mu[c];
-    pc.rolling_friction = b.mu_r[c];
+    b.pcs.take(c, pc);
     ContactResult r;
     contact_force<Rolling>(pc, d, ri, b.mi[c], n, v, w, dt, h, r);
     b.sx[c] = h[0];
@@ -346,13 +352,7 @@ TILTH_DEM_CLONES double plane_range(const Model& model, const StateArrays& a, Ne
     b.sx[count] = nl.wsx[k];
     b.sy[count] = nl.wsy[k];
     b.sz[count] = nl.wsz[k];
-    const PairConstants& pc = model.pair(a.mat[i], pw.material);
-    b.e_star[count] = pc.e_star;
-    b.g_star[count] = pc.g_star;
-    b.damp[count] = pc.damp;
-    b.tdr[count] = pc.t_damp_ratio;
-    b.mu[count] = pc.friction;
-    b.mu_r[count] = pc.rolling_friction;
+    b.pcs.put(count, model.pair(a.mat[i], pw.material));
     b.i[count] = i;
     b.k[count] = static_cast<std::uint32_t>(k);
     if (++count == kBatch) flush();

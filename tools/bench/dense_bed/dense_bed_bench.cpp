@@ -37,16 +37,15 @@ int main(int argc, char** argv) {
   int materials = 1;
   bool unfused = false;
   for (int a = 1; a < argc; a += 2) {
-    if (!std::strcmp(argv[a], "--unfused") || !std::strcmp(argv[a], "--m1-bin")) {
-      if (argv[a][2] == 'u') {
-        unfused = true;
-      } else {
-        p.nx = 333;
-        p.ny = 95;
-        p.box_x = 7.0;
-        p.box_y = 2.0;
-      }
+    if (!std::strcmp(argv[a], "--unfused")) {
+      unfused = true;
       --a;  // a flag: no value follows
+    } else if (!std::strcmp(argv[a], "--m1-bin")) {
+      p.nx = 333;
+      p.ny = 95;
+      p.box_x = 7.0;
+      p.box_y = 2.0;
+      --a;
     } else if (a + 1 == argc) {
       std::fprintf(stderr, "option %s needs a value\n", argv[a]);
       return 2;
