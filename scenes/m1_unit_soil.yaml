@@ -25,7 +25,10 @@ time:
   loop_erp: 0.8
 
 bed:
-  dt: 2.5e-4 s                # SPEC M1
+  # SPEC M1's step. Measured (scenes/studies/m1_unit_time_step.yaml, docs/trade-off.md): the
+  # mean crank torque is 6.5 % below a run at 6.25e-5 s (draft 8 %); --set bed.dt=1.25e-4s
+  # is within 2 % at 1.4 times the cost.
+  dt: 2.5e-4 s
   materials:                  # SPEC M1
     soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
     steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}

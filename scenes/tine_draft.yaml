@@ -13,10 +13,14 @@ params:
 
 time:
   end: 1.5 s
-  coupling: 1                # Bullet steps with every DEM step (4 kHz)
+  coupling: 1                # Bullet steps with every DEM step (6.25 kHz)
 
 bed:
-  dt: 2.5e-4 s               # SPEC M1
+  # A tenth of the soil's Rayleigh time (1.6e-4 s): measured (scenes/studies/tine_time_step.yaml,
+  # docs/trade-off.md), the mean draft is within 1 % of a run at 0.025 T_R; SPEC M1's 2.5e-4 s
+  # is 8 % low. The bed is prepared at SPEC's step, so both share one bed file.
+  dt: 0.1 rayleigh
+  prepare_dt: 2.5e-4 s
   materials:                 # SPEC M1 (soil before the bulk-density adjustment)
     soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
     steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
