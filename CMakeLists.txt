@@ -29,6 +29,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers)   # Boost.Math: the F and t distributions of tilth study
 find_package(Threads REQUIRED)
 
 # Warnings for our own targets only (not for third-party headers included as SYSTEM).

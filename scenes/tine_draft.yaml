@@ -10,6 +10,7 @@ name: tine_draft
 params:
   depth: 100 mm
   forward_speed: 1 m/s
+  bin_width: 0.6 m           # the tine runs along the middle
 
 time:
   end: 1.5 s
@@ -32,7 +33,7 @@ bed:
     # depths (0.3 m at 100 mm; 0.45 m at 150 mm) within which the pushed soil reaches the
     # wall (the 1.6 m bin's draft climbed from 140 to 348 N over the last 0.1 s). 0.6 m wide
     # keeps the failure zone off the side walls (assumptions).
-    size: [2.0 m, 0.6 m, 0.4 m]
+    size: [2.0 m, $bin_width, 0.4 m]
     material: steel
   fill:
     material: soil
@@ -48,7 +49,7 @@ machine:
   # Heights from the bed's own surface (99th percentile of the particle tops): the tine's
   # lower edge is held `depth` below it, on whatever bed the recipe settles to.
   height_from: surface
-  position: [-0.05 m, 0.3 m, -$depth]   # outside the bin: the tine enters the bed
+  position: [-0.05 m, $bin_width / 2, -$depth]   # outside the bin: the tine enters the bed
   contacts:
     tine: {material: steel}
   hitch:

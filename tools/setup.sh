@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages tilth needs to build and test, only those missing
-# (gnuplot-nox draws the plots of tilth study).
+# (gnuplot-nox draws the plots of tilth study; libboost-dev gives it Boost.Math).
 # Called by both README commands; safe to run again (does nothing when all are there).
 set -euo pipefail
 
@@ -12,7 +12,7 @@ packages=(
   libosmesa6-dev libpng-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libbenchmark-dev
-  gnuplot-nox
+  gnuplot-nox libboost-dev
 )
 # Extra packages a caller asks for (the benchmark adds liggghts).
 packages+=("$@")
