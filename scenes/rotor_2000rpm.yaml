@@ -5,7 +5,8 @@
 # (2.5e-4 s) its surface slides a whole sphere radius past the soil per step and tilth stops
 # the run with the step that would do; the default here, 2.5e-6 s, is where the rotor's
 # torque converged (within 1.7 % of 1.25e-6 s: scenes/studies/rotor_time_step.yaml,
-# docs/trade-off.md).
+# docs/trade-off.md). The wheel is larger than the bin, so the run warns that it is at the
+# end wall: the scene measures the step a 42 m/s rim needs, not a field torque.
 #   tilth run scenes/rotor_2000rpm.yaml
 #   tilth run scenes/rotor_2000rpm.yaml --set bed.dt=2.5e-4s      (refused, exit 3)
 tilth: 1
