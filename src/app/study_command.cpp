@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "study/analysis.h"
 #include "study/design.h"
 #include "study/report.h"
 #include "study/runner.h"
@@ -61,7 +62,7 @@ int study_command(const StudyOptions& opt) {
   fmt::print(
       "study {}: {} runs of {} ({} design), {} at a time with {} thread{} each on {} "
       "cores; reference run {} ({}); outputs in {}/\n",
-      s.name, runs.size(), s.scene, s.design == study::Design::kGrid ? "grid" : "one-at-a-time",
+      s.name, runs.size(), s.scene, study::design_name(s.design),
       ro.jobs, ro.threads, ro.threads == 1 ? "" : "s", cores, ref->name, ref->label(s),
       out.string());
   if (ro.jobs * ro.threads > cores)
@@ -70,10 +71,28 @@ int study_command(const StudyOptions& opt) {
         "and their wall times will say so\n",
         ro.jobs, ro.threads, cores);
   study::prepare_beds(s, runs, ro);
-  const std::vector<study::RunResult> results = study::run_study(s, runs, ro);
+  std::vector<study::RunResult> results = study::run_study(s, runs, ro);
+  std::string analysis_file;
+  if (s.coded()) {
+    // A designed experiment: fit its model, run the follow-ups it asks for (the path of
+    // steepest ascent, a confirmation run at the setting for the target), then write it up.
+    study::Analysis a = study::analyse(s, runs, results);
+    const std::vector<study::Run> more = study::follow_up_runs(s, runs, a);
+    if (!more.empty()) {
+      fmt::print("study {}: {} follow-up run{} ({})\n", s.name, more.size(),
+                 more.size() == 1 ? "" : "s", more.front().role);
+      runs.insert(runs.end(), more.begin(), more.end());
+      study::validate_against_scene(s, runs);
+      study::plan_beds(s, runs, out.string());
+      study::prepare_beds(s, runs, ro);
+      results = study::run_study(s, runs, ro);
+    }
+    analysis_file = study::write_analysis(s, runs, results, a, out.string());
+  }
   const study::ReportFiles files = study::write_report(s, runs, results, ref->index, out.string());
   fmt::print("study {}: {} (table), {} (Markdown)", s.name, files.csv, files.markdown);
   for (const std::string& p : files.plots) fmt::print(", {}", p);
+  if (!analysis_file.empty()) fmt::print(", {} (the model)", analysis_file);
   fmt::print("\n");
   if (!files.plot_note.empty()) fmt::print("note: {}\n", files.plot_note);
   const study::RunResult& r = results[ref->index];

@@ -1,5 +1,7 @@
 // study/design: the runs of a study. A grid runs every combination of the varied values;
-// one-at-a-time runs the baseline, then each key's other values with the rest at baseline.
+// one-at-a-time runs the baseline, then each key's other values with the rest at baseline;
+// a designed experiment runs its coded design (study/doe) on the factors' low and high
+// levels, then its centre runs.
 #pragma once
 
 #include <string>
@@ -13,7 +15,13 @@ namespace tilth::study {
 struct Run {
   std::size_t index = 0;            // 0, 1, ... in design order
   std::string name;                 // folder name under OUT/runs, e.g. "003"
-  std::vector<std::size_t> levels;  // index of each factor's value
+  std::vector<std::string> values;  // each factor's value, as --set takes it
+  // Grid and one-at-a-time: index of each factor's value; designed experiments: empty.
+  std::vector<std::size_t> levels;
+  // Designed experiments: the coded setting, and what the run is for: "design" (a run of
+  // the design), "centre", "axial", "path" (steepest ascent), "confirmation".
+  std::vector<double> coded;
+  std::string role;
   bool reference = false;
   // A bed file of its own (absolute path), when the run's settings change the bed's recipe
   // (study/runner.h, plan_beds); empty: the scene's bed.file.
@@ -26,5 +34,9 @@ struct Run {
 };
 
 std::vector<Run> design_runs(const StudyFile& s);
+
+// A run at a coded setting (a follow-up: path or confirmation), numbered after `runs`.
+Run coded_run(const StudyFile& s, const std::vector<Run>& runs, const std::vector<double>& coded,
+              const std::string& role);
 
 }  // namespace tilth::study

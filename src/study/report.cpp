@@ -144,7 +144,7 @@ ReportFiles write_report(const StudyFile& s, const std::vector<Run>& runs,
     const RunResult& res = results[i];
     csv += fmt::format("{},{}", runs[i].name, runs[i].reference ? "yes" : "no");
     for (std::size_t f = 0; f < s.factors.size(); ++f)
-      csv += fmt::format(",{}", csv_field(s.factors[f].values[runs[i].levels[f]]));
+      csv += fmt::format(",{}", csv_field(runs[i].values[f]));
     csv += fmt::format(",{},{},{},{}", res.exit_code, status_of(res.exit_code), number(res.wall_s),
                        number(res.max_rss_mb));
     for (std::size_t k = 0; k < nr; ++k)
@@ -159,7 +159,7 @@ ReportFiles write_report(const StudyFile& s, const std::vector<Run>& runs,
       "# Study {}\n\nScene `{}`, {} runs ({} design); reference run {} "
       "({}). Errors are relative to the reference; * marks the runs on "
       "the Pareto front of wall time and |error| of that response.\n\n",
-      s.name, s.scene, runs.size(), s.design == Design::kGrid ? "grid" : "one-at-a-time",
+      s.name, s.scene, runs.size(), design_name(s.design),
       runs[reference].name, runs[reference].label(s));
   md += "| run |";
   for (const Factor& f : s.factors) md += fmt::format(" {} |", md_cell(f.key));
@@ -172,9 +172,12 @@ ReportFiles write_report(const StudyFile& s, const std::vector<Run>& runs,
   md += "\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunResult& res = results[i];
-    md += fmt::format("| {}{} |", runs[i].name, runs[i].reference ? " (ref)" : "");
+    // Designed experiments: say what the run is (axial, centre, path, confirmation).
+    const bool say_role = !runs[i].role.empty() && runs[i].role != "design";
+    md += fmt::format("| {}{}{} |", runs[i].name, runs[i].reference ? " (ref)" : "",
+                      say_role ? " " + runs[i].role : std::string());
     for (std::size_t f = 0; f < s.factors.size(); ++f)
-      md += fmt::format(" {} |", md_cell(s.factors[f].values[runs[i].levels[f]]));
+      md += fmt::format(" {} |", md_cell(runs[i].values[f]));
     md += fmt::format(" {} | {:.1f} | {:.0f} |",
                       res.exit_code == 0
                           ? "complete"

@@ -206,34 +206,49 @@ void gather_finished(const StudyFile& s, const std::vector<Run>& runs, const std
   if (!fs::exists(root)) return;
   std::map<std::string, std::string> wanted;  // settings -> run name
   for (const Run& r : runs) wanted[settings_text(s, r)] = r.name;
-  std::vector<std::pair<fs::path, std::string>> moves;  // folder -> run name it belongs to
-  for (const auto& e : fs::directory_iterator(root)) {
-    if (!e.is_directory() || e.path().filename() == "unused") continue;
-    const fs::path rec = e.path() / "study_run.json";
-    std::string settings;
-    try {
-      if (fs::exists(rec)) settings = YAML::LoadFile(rec.string())["settings"].as<std::string>();
-    } catch (const YAML::Exception&) {
+  // Folders set aside earlier (runs/unused/) are looked at too: a designed experiment's
+  // follow-up runs are not runs of its design until its analysis asks for them again.
+  const fs::path unused = root / "unused";
+  struct Move {
+    fs::path from, to;
+  };
+  std::vector<Move> moves;
+  for (const fs::path& dir : {root, unused}) {
+    if (!fs::exists(dir)) continue;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string name = e.path().filename().string();
+      if (!e.is_directory() || name == "unused" || name == ".moving") continue;
+      const fs::path rec = e.path() / "study_run.json";
+      std::string settings;
+      try {
+        if (fs::exists(rec)) settings = YAML::LoadFile(rec.string())["settings"].as<std::string>();
+      } catch (const YAML::Exception&) {
+      }
+      const auto it = wanted.find(settings);
+      const bool set_aside = dir == unused;
+      if (it != wanted.end()) {
+        if (set_aside || it->second != name) moves.push_back({e.path(), root / it->second});
+      } else if (!set_aside) {
+        // Into unused/ under a name no other folder there has.
+        fs::path to = unused / name;
+        for (int n = 1; fs::exists(to); ++n) to = unused / fmt::format("{}.{}", name, n);
+        moves.push_back({e.path(), to});
+      }
     }
-    auto it = wanted.find(settings);
-    const std::string target = it == wanted.end() ? std::string() : it->second;
-    if (target != e.path().filename().string()) moves.emplace_back(e.path(), target);
   }
   if (moves.empty()) return;
   // Two steps (aside, then into place), so that folders swapping names do not collide.
   const fs::path aside = root / ".moving";
   fs::create_directories(aside);
-  std::vector<std::pair<fs::path, std::string>> staged;
   for (std::size_t k = 0; k < moves.size(); ++k) {
     const fs::path tmp = aside / std::to_string(k);
-    fs::rename(moves[k].first, tmp);
-    staged.emplace_back(tmp, moves[k].second);
+    fs::rename(moves[k].from, tmp);
+    moves[k].from = tmp;
   }
-  for (const auto& [tmp, target] : staged) {
-    const fs::path to = target.empty() ? root / "unused" / fs::path(tmp).filename() : root / target;
-    fs::create_directories(to.parent_path());
-    fs::remove_all(to);
-    fs::rename(tmp, to);
+  for (const Move& m : moves) {
+    fs::create_directories(m.to.parent_path());
+    fs::remove_all(m.to);  // a run folder without a record (a run that was stopped)
+    fs::rename(m.from, m.to);
   }
   fs::remove_all(aside);
 }

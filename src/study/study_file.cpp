@@ -2,6 +2,8 @@
 // error points at file:line:column.
 #include "study/study_file.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 
@@ -69,7 +71,116 @@ std::vector<std::size_t> pick(const scene::Document& doc, const YAML::Node& n,
   return idx;
 }
 
+// A level of a designed experiment: a number and an optional unit, "1e10 N/m^3" -> (1e10,
+// "N/m^3"); the unit is checked by the scene when the runs are validated.
+std::pair<double, std::string> level(const std::string& v, const SourceLocation& at,
+                                     const std::string& path) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (end == v.c_str() || !std::isfinite(x))
+    throw InputError(at, fmt::format("{}: a designed experiment's levels are numbers with an "
+                                     "optional unit, e.g. 1e10 N/m^3 (got '{}')",
+                                     path, v));
+  std::string unit(end);
+  unit.erase(0, unit.find_first_not_of(' '));
+  unit.erase(unit.find_last_not_of(' ') + 1);
+  return {x, unit};
+}
+
+struct DesignName {
+  const char* name;
+  Design design;
+};
+constexpr DesignName kDesigns[] = {
+    {"grid", Design::kGrid},
+    {"one_at_a_time", Design::kOneAtATime},
+    {"factorial", Design::kFactorial},
+    {"plackett_burman", Design::kPlackettBurman},
+    {"central_composite", Design::kCentralComposite},
+    {"box_behnken", Design::kBoxBehnken},
+    {"steepest_ascent", Design::kSteepestAscent},
+};
+
+std::string design_list() {
+  std::string l;
+  for (const DesignName& d : kDesigns) l += (l.empty() ? "" : ", ") + std::string(d.name);
+  return l;
+}
+
+// A whole number in [lo, hi] at `path`.
+std::size_t count(const scene::Document& doc, const YAML::Node& n, const std::string& path,
+                  std::size_t lo, std::size_t hi) {
+  const std::string t = scalar(doc, n, path, "a whole number");
+  char* end = nullptr;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (end == t.c_str() || *end != 0 || v < static_cast<long>(lo) || v > static_cast<long>(hi))
+    throw InputError(doc.where(n, path),
+                     fmt::format("{}: expected a whole number from {} to {} (got '{}')", path, lo,
+                                 hi, t));
+  return static_cast<std::size_t>(v);
+}
+
+// design: NAME, or {type: NAME, centre: N, axial: rotatable | face_centred, steps: N, step: X}.
+void read_design(const scene::Document& doc, const YAML::Node& n, StudyFile& s) {
+  s.design_where = doc.where(n, "design");
+  const YAML::Node type = n.IsMap() ? n["type"] : n;
+  if (n.IsMap() && !type)
+    throw InputError(s.design_where, fmt::format("design: needs a type ({})", design_list()));
+  const std::string d = scalar(doc, type, n.IsMap() ? "design.type" : "design", "a design name");
+  bool found = false;
+  for (const DesignName& dn : kDesigns)
+    if (d == dn.name) s.design = dn.design, found = true;
+  if (!found)
+    throw InputError(doc.where(type, "design"),
+                     fmt::format("design: '{}' is not a design tilth runs ({})", d, design_list()));
+  if (!n.IsMap()) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = doc.key_name(it->first, "design");
+    const std::string sub = "design." + key;
+    const bool centre_ok = s.coded();
+    if (key == "type") continue;
+    if (key == "centre" && centre_ok) {
+      s.centre_runs = count(doc, it->second, sub, 0, 20);
+    } else if (key == "axial" && s.design == Design::kCentralComposite) {
+      const std::string a = scalar(doc, it->second, sub, "rotatable or face_centred");
+      if (a != "rotatable" && a != "face_centred")
+        throw InputError(doc.where(it->second, sub),
+                         fmt::format("{}: '{}': rotatable or face_centred", sub, a));
+      s.face_centred = a == "face_centred";
+    } else if (key == "steps" && s.design == Design::kSteepestAscent) {
+      s.path_steps = count(doc, it->second, sub, 1, 50);
+    } else if (key == "step" && s.design == Design::kSteepestAscent) {
+      const std::string t = scalar(doc, it->second, sub, "a number of coded units");
+      char* end = nullptr;
+      s.path_step = std::strtod(t.c_str(), &end);
+      if (end == t.c_str() || *end != 0 || !(s.path_step > 0.0))
+        throw InputError(doc.where(it->second, sub),
+                         fmt::format("{}: expected a step above 0 in coded units (got '{}')", sub,
+                                     t));
+    } else {
+      throw InputError(doc.where(it->first, sub),
+                       fmt::format("design: '{}' is not a setting of a {} design (centre: "
+                                   "designed experiments; axial: central_composite; steps, "
+                                   "step: steepest_ascent)",
+                                   key, d));
+    }
+  }
+}
+
 }  // namespace
+
+const char* design_name(Design d) {
+  for (const DesignName& dn : kDesigns)
+    if (dn.design == d) return dn.name;
+  return "?";
+}
+
+bool is_coded(Design d) { return d != Design::kGrid && d != Design::kOneAtATime; }
+
+std::string Factor::value_at(double coded) const {
+  const double v = 0.5 * (low + high) + coded * 0.5 * (high - low);
+  return unit.empty() ? fmt::format("{:.6g}", v) : fmt::format("{:.6g} {}", v, unit);
+}
 
 StudyFile load_study(const std::string& path) {
   const scene::Document doc = scene::Document::load(path, {});
@@ -78,14 +189,15 @@ StudyFile load_study(const std::string& path) {
   s.file = path;
   s.name = std::filesystem::path(path).stem().string();
   std::set<std::string> known = {"tilth_study", "name",      "scene", "design",  "vary", "baseline",
-                                 "reference",   "responses", "set",   "threads", "end"};
+                                 "reference",   "responses", "set",   "threads", "end",
+                                 "analysis"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = doc.key_name(it->first, "");
     if (!known.count(key))
       throw InputError(doc.where(it->first, key),
                        fmt::format("unknown key '{}' in a study file (known: tilth_study, name, "
-                                   "scene, design, vary, baseline, reference, responses, set, "
-                                   "threads, end)",
+                                   "scene, design, vary, baseline, reference, responses, "
+                                   "analysis, set, threads, end)",
                                    key));
   }
   auto require = [&](const char* key) {
@@ -106,6 +218,8 @@ StudyFile load_study(const std::string& path) {
                 .string();
   if (!std::filesystem::exists(s.scene))
     throw InputError(s.scene_where, fmt::format("scene: no such file '{}'", s.scene));
+
+  if (root["design"]) read_design(doc, root["design"], s);
 
   const YAML::Node vary = require("vary");
   if (!vary.IsMap() || vary.size() == 0)
@@ -130,20 +244,35 @@ StudyFile load_study(const std::string& path) {
       f.values.push_back(v);
       f.value_where.push_back(doc.where(list[k], item));
     }
+    if (s.coded()) {
+      if (f.values.size() != 2)
+        throw InputError(doc.where(list, sub),
+                         fmt::format("{}: a {} design takes two levels, [low, high]", sub,
+                                     design_name(s.design)));
+      const auto [lo, ulo] = level(f.values[0], f.value_where[0], sub + ".0");
+      const auto [hi, uhi] = level(f.values[1], f.value_where[1], sub + ".1");
+      if (ulo != uhi)
+        throw InputError(f.value_where[1], fmt::format("{}: the high level's unit '{}' is not "
+                                                       "the low level's '{}'",
+                                                       sub, uhi, ulo));
+      if (!(hi > lo))
+        throw InputError(f.value_where[1],
+                         fmt::format("{}: the high level must be above the low level", sub));
+      f.low = lo, f.high = hi, f.unit = ulo;
+    }
     s.factors.push_back(std::move(f));
   }
-
-  if (root["design"]) {
-    s.design_where = doc.where(root["design"], "design");
-    const std::string d = scalar(doc, root["design"], "design", "grid or one_at_a_time");
-    if (d == "grid")
-      s.design = Design::kGrid;
-    else if (d == "one_at_a_time")
-      s.design = Design::kOneAtATime;
-    else
-      throw InputError(s.design_where, fmt::format("design: '{}' is not a design tilth runs (grid, "
-                                                   "one_at_a_time)",
-                                                   d));
+  if (s.coded()) {
+    const std::size_t k = s.factors.size();
+    const auto [lo, hi] = s.design == Design::kPlackettBurman  ? std::pair<std::size_t, std::size_t>{2, 23}
+                          : s.design == Design::kBoxBehnken    ? std::pair<std::size_t, std::size_t>{3, 5}
+                          : s.design == Design::kFactorial     ? std::pair<std::size_t, std::size_t>{1, 6}
+                                                               : std::pair<std::size_t, std::size_t>{2, 5};
+    if (k < lo || k > hi)
+      throw InputError(doc.where(vary, "vary"),
+                       fmt::format("vary: a {} design here takes {} to {} factors, not {}",
+                                   design_name(s.design), lo, hi, k));
+    if (s.design == Design::kSteepestAscent && s.path_steps == 0) s.path_steps = 5;
   }
   s.baseline.assign(s.factors.size(), 0);
   if (root["baseline"]) {
@@ -153,9 +282,15 @@ StudyFile load_study(const std::string& path) {
     s.baseline = pick(doc, root["baseline"], "baseline", s.factors, false);
   }
 
-  const YAML::Node ref = require("reference");
-  s.reference_where = doc.where(ref, "reference");
-  s.reference = pick(doc, ref, "reference", s.factors, true);
+  if (s.coded() && root["reference"])
+    throw InputError(doc.where(root["reference"], "reference"),
+                     "reference: a designed experiment's reference is its first centre run (or, "
+                     "without centre runs, its first run); it names none");
+  const YAML::Node ref = s.coded() ? YAML::Node() : require("reference");
+  if (!s.coded()) {
+    s.reference_where = doc.where(ref, "reference");
+    s.reference = pick(doc, ref, "reference", s.factors, true);
+  }
   if (s.design == Design::kOneAtATime) {
     // The reference must be a run of the design: at most one factor off its baseline.
     int off = 0;
@@ -178,6 +313,45 @@ StudyFile load_study(const std::string& path) {
     r.where = doc.where(it->second, sub);
     r.path = scalar(doc, it->second, sub, "a summary.json path");
     s.responses.push_back(std::move(r));
+  }
+
+  if (root["analysis"]) {
+    const YAML::Node& an = root["analysis"];
+    s.analysis_where = doc.where(an, "analysis");
+    if (!s.coded())
+      throw InputError(s.analysis_where,
+                       fmt::format("analysis: a {} study is not analysed by a response model "
+                                   "(designs that are: factorial, plackett_burman, "
+                                   "central_composite, box_behnken, steepest_ascent)",
+                                   design_name(s.design)));
+    if (!an.IsMap())
+      throw InputError(s.analysis_where,
+                       "analysis: expected {response: NAME, target: VALUE}, target optional");
+    for (auto it = an.begin(); it != an.end(); ++it) {
+      const std::string key = doc.key_name(it->first, "analysis");
+      const std::string sub = "analysis." + key;
+      if (key == "response") {
+        const std::string name = scalar(doc, it->second, sub, "a response name");
+        std::size_t k = 0;
+        while (k < s.responses.size() && s.responses[k].name != name) ++k;
+        if (k == s.responses.size())
+          throw InputError(doc.where(it->second, sub),
+                           fmt::format("{}: '{}' is not one of the study's responses", sub, name));
+        s.analysed = k;
+      } else if (key == "target") {
+        const std::string t = scalar(doc, it->second, sub, "a number");
+        char* end = nullptr;
+        s.target = std::strtod(t.c_str(), &end);
+        if (end == t.c_str() || *end != 0 || !std::isfinite(s.target))
+          throw InputError(doc.where(it->second, sub),
+                           fmt::format("{}: expected a number in the response's units (got '{}')",
+                                       sub, t));
+        s.has_target = true;
+      } else {
+        throw InputError(doc.where(it->first, sub),
+                         fmt::format("analysis: unknown key '{}' (response, target)", key));
+      }
+    }
   }
 
   if (root["set"]) {

@@ -105,6 +105,42 @@ TEST(StudyFile, BadStudiesAreLocatedErrors) {
       {"unknown_design",
        head + "design: latin\nvary: {time.end: [0.05 s]}\nreference: {time.end: 0.05 s}\n" + resp,
        "unknown_design.yaml:3:9: error: design: 'latin' is not a design"},
+      {"three_levels",
+       head + "design: factorial\nvary: {time.end: [0.04 s, 0.05 s, 0.06 s]}\n" + resp,
+       "three_levels.yaml:4:18: error: vary.time.end: a factorial design takes two levels"},
+      {"level_units_differ",
+       head + "design: factorial\nvary: {time.end: [40 ms, 0.05 s]}\n" + resp,
+       "level_units_differ.yaml:4:26: error: vary.time.end: the high level's unit 's' is not "
+       "the low level's 'ms'"},
+      {"level_not_a_number", head + "design: factorial\nvary: {time.end: [short, long]}\n" + resp,
+       "level_not_a_number.yaml:4:19: error: vary.time.end.0: a designed experiment's levels "
+       "are numbers"},
+      {"levels_reversed", head + "design: factorial\nvary: {time.end: [0.05 s, 0.04 s]}\n" + resp,
+       "levels_reversed.yaml:4:27: error: vary.time.end: the high level must be above"},
+      {"coded_reference",
+       head + "design: factorial\nvary: {time.end: [0.04 s, 0.05 s]}\nreference: {time.end: "
+              "0.04 s}\n" + resp,
+       "coded_reference.yaml:5:12: error: reference: a designed experiment's reference is its "
+       "first centre run"},
+      {"box_behnken_two_factors",
+       head + "design: box_behnken\nvary: {time.end: [0.04 s, 0.05 s], bed.max_overlap: [0.3, "
+              "0.5]}\n" + resp,
+       "box_behnken_two_factors.yaml:4:7: error: vary: a box_behnken design here takes 3 to 5 "
+       "factors, not 2"},
+      {"design_setting_elsewhere",
+       head + "design: {type: factorial, axial: rotatable}\nvary: {time.end: [0.04 s, 0.05 s]}\n" +
+           resp,
+       "design_setting_elsewhere.yaml:3:27: error: design: 'axial' is not a setting of a "
+       "factorial design"},
+      {"analysis_unknown_response",
+       head + "design: factorial\nvary: {time.end: [0.04 s, 0.05 s]}\n" + resp +
+           "analysis: {response: draft}\n",
+       "analysis_unknown_response.yaml:6:22: error: analysis.response: 'draft' is not one of the "
+       "study's responses"},
+      {"analysis_of_a_grid",
+       head + "vary: {time.end: [0.05 s]}\nreference: {time.end: 0.05 s}\n" + resp +
+           "analysis: {response: e}\n",
+       "analysis_of_a_grid.yaml:6:11: error: analysis: a grid study is not analysed"},
   };
   for (const Case& c : cases) {
     const std::string path = dir.write(std::string(c.name) + ".yaml", c.text);
@@ -115,7 +151,7 @@ TEST(StudyFile, BadStudiesAreLocatedErrors) {
 
 TEST(StudyDesign, GridAndOneAtATimeRuns) {
   StudyFile s;
-  s.factors = {{"a", {}, {"1", "2"}, {}}, {"b", {}, {"x", "y", "z"}, {}}};
+  s.factors = {{"a", {}, {"1", "2"}, {}, 0, 0, ""}, {"b", {}, {"x", "y", "z"}, {}, 0, 0, ""}};
   s.reference = {1, 2};
   s.baseline = {0, 1};
   const std::vector<study::Run> grid = design_runs(s);
@@ -134,6 +170,31 @@ TEST(StudyDesign, GridAndOneAtATimeRuns) {
   EXPECT_EQ(oat[2].label(s), "a=1 b=x");
   EXPECT_EQ(oat[3].label(s), "a=1 b=z");
   EXPECT_TRUE(oat[3].reference);
+}
+
+TEST(StudyDesign, DesignedExperimentsRunTheirCodedDesignOnTheLevels) {
+  StudyFile s;
+  s.design = Design::kCentralComposite;
+  s.centre_runs = 2;
+  s.factors = {{"depth", {}, {"50 mm", "150 mm"}, {}, 50, 150, "mm"},
+               {"time.coupling", {}, {"1", "3"}, {}, 1, 3, ""}};
+  const std::vector<study::Run> runs = design_runs(s);
+  ASSERT_EQ(runs.size(), 4u + 4u + 2u);
+  EXPECT_EQ(runs[0].label(s), "depth=50 mm time.coupling=1");
+  EXPECT_EQ(runs[3].label(s), "depth=150 mm time.coupling=3");
+  EXPECT_EQ(runs[0].role, "design");
+  // Rotatable: +-sqrt(2) coded, 100 -+ 70.71 mm.
+  EXPECT_EQ(runs[4].label(s), "depth=29.2893 mm time.coupling=2");
+  EXPECT_EQ(runs[4].role, "axial");
+  EXPECT_EQ(runs[8].label(s), "depth=100 mm time.coupling=2");
+  EXPECT_EQ(runs[8].role, "centre");
+  EXPECT_TRUE(runs[8].reference);
+  EXPECT_FALSE(runs[9].reference);
+  s.design = Design::kPlackettBurman;
+  s.centre_runs = 0;
+  const std::vector<study::Run> pb = design_runs(s);
+  ASSERT_EQ(pb.size(), 8u);
+  EXPECT_TRUE(pb[0].reference) << "without centre runs the first run is the reference";
 }
 
 TEST(StudyReport, ParetoFrontAndRelativeError) {
@@ -233,6 +294,46 @@ TEST(StudyRunner, WholeStudyKeepsUnstableRunsAndResumes) {
   EXPECT_NE(log2.find("run 003 (bed.max_overlap=0.01): done earlier, exit 3"), std::string::npos)
       << log2;
   EXPECT_EQ(log2.find("run 002 (bed.max_overlap=0.3): started"), std::string::npos) << log2;
+}
+
+// A central composite design on the small bed: its analysis fits the quadratic, finds the
+// setting for a target, runs it as a confirmation run and reports it; a second invocation
+// runs nothing (the confirmation run too is found done).
+TEST(StudyRunner, CentralCompositeIsAnalysedAndConfirmed) {
+  TempDir dir;
+  dir.write("scene.yaml", small_bed_scene());
+  const std::string study = dir.write("ccd.yaml", R"(tilth_study: 1
+scene: scene.yaml
+design: {type: central_composite, centre: 1}
+vary:
+  bed.fill.height: [0.1 m, 0.2 m]
+  bed.materials.soil.density: [2000 kg/m^3, 2600 kg/m^3]
+responses:
+  energy: signals.bed.kinetic_energy.mean
+analysis: {response: energy, target: 0.02}
+threads: 1
+)");
+  const std::filesystem::path out = dir.path() / "out";
+  const std::string cmd = std::string(TILTH_PROGRAM) + " study " + study + " --jobs 2 --out " +
+                          out.string() + " > " + (dir.path() / "log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.path() / "log");
+  const std::string md = read(out / "analysis.md");
+  std::printf("%s", md.c_str());
+  for (const char* term : {"| A |", "| B |", "| A*B |", "| A^2 |", "| B^2 |"})
+    EXPECT_NE(md.find(term), std::string::npos) << term;
+  EXPECT_NE(md.find("R^2 = "), std::string::npos);
+  EXPECT_NE(md.find("Target energy = 0.02: the model reaches 0.02 at"), std::string::npos) << md;
+  // 4 factorial + 4 axial + 1 centre runs, then the confirmation run 009.
+  const std::string csv = read(out / "study.csv");
+  EXPECT_NE(csv.find("\n009,no,"), std::string::npos) << csv;
+  const auto row = md.find("| 009 | bed.fill.height = ");
+  ASSERT_NE(row, std::string::npos) << md;
+  EXPECT_EQ(md.find("exit", row), std::string::npos) << "the confirmation run completed";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.path() / "log");
+  const std::string log = read(dir.path() / "log");
+  EXPECT_EQ(log.find("started"), std::string::npos) << log;
+  EXPECT_NE(log.find("run 009 ("), std::string::npos) << log;
+  EXPECT_EQ(read(out / "analysis.md"), md);
 }
 
 }  // namespace

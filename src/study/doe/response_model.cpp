@@ -156,7 +156,8 @@ ModelFit fit_model(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
     lof.df_pure_error += static_cast<int>(ys.size()) - 1;
   }
   lof.df_lack_of_fit = fit.df_residual - lof.df_pure_error;
-  lof.available = lof.df_pure_error > 0 && lof.df_lack_of_fit > 0;
+  // Repeats that agree exactly (a deterministic run repeated) leave nothing to test against.
+  lof.available = lof.df_pure_error > 0 && lof.df_lack_of_fit > 0 && lof.ss_pure_error > 0.0;
   if (lof.available) {
     lof.ss_lack_of_fit = fit.ss_residual - lof.ss_pure_error;
     lof.f = (lof.ss_lack_of_fit / lof.df_lack_of_fit) / (lof.ss_pure_error / lof.df_pure_error);

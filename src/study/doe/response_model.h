@@ -39,7 +39,7 @@ struct TermTest {
 };
 
 struct LackOfFit {
-  bool available = false;  // needs replicated runs and residual freedom beyond them
+  bool available = false;  // needs replicated runs that differ and residual freedom beyond them
   double ss_pure_error = 0.0, ss_lack_of_fit = 0.0;
   int df_pure_error = 0, df_lack_of_fit = 0;
   double f = 0.0, p = 0.0;
