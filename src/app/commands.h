@@ -32,6 +32,7 @@ struct StudyOptions {
   std::string file;
   int jobs = 1;
   std::string out;  // empty: out/studies/<study name>
+  bool plan = false;  // check the study and list its runs; run nothing
 };
 
 int run_command(const RunOptions& options);

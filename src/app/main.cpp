@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
   study->add_option("--jobs", sopt.jobs, "runs at a time (default 1); each gets the cores / jobs")
       ->check(CLI::Range(1, 256));
   study->add_option("--out", sopt.out, "output folder (default out/studies/<study name>)");
+  study->add_flag("--plan", sopt.plan,
+                  "check the study against its scene and list its runs, without running them");
 
   try {
     cli.parse(argc, argv);

@@ -46,6 +46,15 @@ int study_command(const StudyOptions& opt) {
   if (ref == runs.end())
     throw InputError(s.reference_where, "reference: no run of the design has it");
   study::validate_against_scene(s, runs);
+  if (opt.plan) {
+    fmt::print("study {}: {} runs of {} ({} design), all checked against the scene{}:\n", s.name,
+               runs.size(), s.scene, study::design_name(s.design),
+               s.coded() ? "; the analysis may add follow-up runs" : "");
+    for (const study::Run& r : runs)
+      fmt::print("  {}{}{}  {}\n", r.name, r.reference ? " (ref)" : "",
+                 r.role.empty() || r.role == "design" ? "" : " " + r.role, r.label(s));
+    return kExitOk;
+  }
 
   const fs::path out = opt.out.empty() ? fs::path("out") / "studies" / s.name : fs::path(opt.out);
   study::plan_beds(s, runs, out.string());

@@ -36,14 +36,17 @@ std::shared_ptr<const TriangleMesh> tube(double w, double h) {
   return std::make_shared<const TriangleMesh>(v, t);
 }
 
-// The heap's angle of repose (deg) with the rolling law `rolling`.
-double heap_angle(RollingModel rolling) {
-  const double r = 0.005;  // m, half the M1 radius to get enough spheres in a small heap
+// The heap's angle of repose (deg) with the rolling law `rolling`, of spheres of radius r
+// (5 mm: half the M1 radius to get enough spheres in a small heap) filling the tube of
+// half-width `w` to 0.3 m. Everything that is counted in steps or rings scales with r
+// (the step is 0.2 T_R, T_R proportional to r), so the heap is the same up to the spheres.
+double heap_angle(RollingModel rolling, double r = 0.005, double w = 0.061) {
+  const double scale = r / 0.005;
   ModelSpec spec;
   spec.rolling = rolling;
   spec.materials.push_back({"soil", 2300, 1.0e6, 0.38});
   spec.pairs.push_back({0, 0, {0.37, 0.44, 0.12}});
-  spec.dt = 0.2 * 0.8026e-3;  // 0.2 T_R for R = 5 mm
+  spec.dt = 0.2 * 0.8026e-3 * scale;  // 0.2 T_R (0.8026 ms for R = 5 mm)
   spec.domain = {Vec3(-0.5, -0.5, -0.01), Vec3(0.5, 0.5, 0.5)};
   // The floor is steel with the M1 soil-steel pair: on a floor of the soil's own smooth
   // plane the lowest layer rolls away and the heap flattens (15 degrees measured).
@@ -54,20 +57,22 @@ double heap_angle(RollingModel rolling) {
   const Model model(spec);
   State s;
   LatticeFill fill;
-  fill.region = {Vec3(-0.06, -0.06, 0.0), Vec3(0.06, 0.06, 0.3)};
+  fill.region = {Vec3(-(w - 0.001), -(w - 0.001), 0.0), Vec3(w - 0.001, w - 0.001, 0.3)};
   fill.radius = r;
   fill.radius_spread = 0.1;
   fill.density = 2300;
   fill.seed = 5;
   fill_lattice(s, fill);
-  EXPECT_GE(s.n, 2500u);
+  if (r == 0.005 && w == 0.061) {
+    EXPECT_GE(s.n, 2500u);
+  }
   // One thread: on a shared, loaded machine spinning OpenMP barriers make two slower.
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   MeshWalls walls;
-  walls.add(tube(0.061, 0.35), 0);
+  walls.add(tube(w, 0.35), 0);
   // Settle in the tube, then lift it at 0.1 m/s until clear, then let the heap come to rest.
-  advance(model, s, 2000, &walls);
+  advance(model, s, static_cast<std::uint64_t>(std::lround(2000 / scale)), &walls);
   const double lift = 0.1;
   double z_tube = 0.0;
   while (z_tube < 0.32) {
@@ -76,7 +81,10 @@ double heap_angle(RollingModel rolling) {
                                     Vec3::Zero());
     step(model, s, &walls);
   }
-  const SettleResult res = settle(model, s, 1e-9, 20000, 250);
+  // The rest bound per sphere scales with its mass (r^3).
+  const double rest = 1e-9 * scale * scale * scale;
+  const SettleResult res = settle(model, s, rest, static_cast<std::uint64_t>(std::lround(20000 / scale)),
+                                  250);
   omp_set_num_threads(threads);
   double spin = 0.0;  // J, rotational part of the kinetic energy left
   for (std::size_t i = 0; i < s.n; ++i)
@@ -86,10 +94,10 @@ double heap_angle(RollingModel rolling) {
   // EDEM's own-spin law chatters at rest (the torque of each contact flips with the sign of
   // a tiny spin): its heap keeps a few nJ per sphere of spin; the relative law settles.
   EXPECT_LT(res.kinetic_energy / static_cast<double>(s.n),
-            rolling == RollingModel::kEdem ? 1e-8 : 1e-9);
+            (rolling == RollingModel::kEdem ? 10.0 : 1.0) * rest);
 
   // Surface profile: highest sphere top in rings of width 2 r around the axis.
-  const int nb = 30;
+  const int nb = static_cast<int>(std::lround(30 / scale));
   std::vector<double> top(nb, 0.0);
   double r_heap = 0.0;
   for (std::size_t i = 0; i < s.n; ++i) {
@@ -132,6 +140,11 @@ TEST(DemRepose, M1SoilHeapWithEdemRollingHasPhysicalAngle) {
   const double angle = heap_angle(RollingModel::kEdem);
   EXPECT_GT(angle, 15.0);
   EXPECT_LT(angle, 45.0);
+}
+
+// Experiment: coarse graining (docs/physics.md) on the heap.
+TEST(DemRepose, DISABLED_CoarseGrainedHeap) {
+  for (double r : {0.0025, 0.005, 0.0075, 0.01}) heap_angle(RollingModel::kConstantTorque, r, 0.061);
 }
 
 }  // namespace
