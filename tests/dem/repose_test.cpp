@@ -40,7 +40,8 @@ std::shared_ptr<const TriangleMesh> tube(double w, double h) {
 // (5 mm: half the M1 radius to get enough spheres in a small heap) filling the tube of
 // half-width `w` to 0.3 m. Everything that is counted in steps or rings scales with r
 // (the step is 0.2 T_R, T_R proportional to r), so the heap is the same up to the spheres.
-double heap_angle(RollingModel rolling, double r = 0.005, double w = 0.061) {
+double heap_angle(RollingModel rolling, double r = 0.005, double w = 0.061,
+                  std::uint64_t seed = 5) {
   const double scale = r / 0.005;
   ModelSpec spec;
   spec.rolling = rolling;
@@ -61,7 +62,7 @@ double heap_angle(RollingModel rolling, double r = 0.005, double w = 0.061) {
   fill.radius = r;
   fill.radius_spread = 0.1;
   fill.density = 2300;
-  fill.seed = 5;
+  fill.seed = seed;
   fill_lattice(s, fill);
   if (r == 0.005 && w == 0.061) {
     EXPECT_GE(s.n, 2500u);
@@ -144,7 +145,13 @@ TEST(DemRepose, M1SoilHeapWithEdemRollingHasPhysicalAngle) {
 
 // Experiment: coarse graining (docs/physics.md) on the heap.
 TEST(DemRepose, DISABLED_CoarseGrainedHeap) {
-  for (double r : {0.0025, 0.005, 0.0075, 0.01}) heap_angle(RollingModel::kConstantTorque, r, 0.061);
+  for (double r : {0.005, 0.0075, 0.01})
+    for (std::uint64_t seed : {1, 2, 3, 4, 5, 6})
+      std::printf("r %.4f seed %llu angle %.2f\n", r, static_cast<unsigned long long>(seed),
+                  heap_angle(RollingModel::kConstantTorque, r, 0.061, seed));
+  for (std::uint64_t seed : {1, 2})
+    std::printf("r %.4f seed %llu angle %.2f\n", 0.0025, static_cast<unsigned long long>(seed),
+                heap_angle(RollingModel::kConstantTorque, 0.0025, 0.061, seed));
 }
 
 }  // namespace
