@@ -143,16 +143,5 @@ TEST(DemRepose, M1SoilHeapWithEdemRollingHasPhysicalAngle) {
   EXPECT_LT(angle, 45.0);
 }
 
-// Experiment: coarse graining (docs/physics.md) on the heap.
-TEST(DemRepose, DISABLED_CoarseGrainedHeap) {
-  for (double r : {0.005, 0.0075, 0.01})
-    for (std::uint64_t seed : {1, 2, 3, 4, 5, 6})
-      std::printf("r %.4f seed %llu angle %.2f\n", r, static_cast<unsigned long long>(seed),
-                  heap_angle(RollingModel::kConstantTorque, r, 0.061, seed));
-  for (std::uint64_t seed : {1, 2})
-    std::printf("r %.4f seed %llu angle %.2f\n", 0.0025, static_cast<unsigned long long>(seed),
-                heap_angle(RollingModel::kConstantTorque, 0.0025, 0.061, seed));
-}
-
 }  // namespace
 }  // namespace tilth::dem
