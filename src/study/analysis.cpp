@@ -176,9 +176,8 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
                       lof.p < 0.05 ? ": the model does not fit within the runs' own scatter" : "");
   else
     md += "\nLack of fit: not testable (it needs repeated runs that differ, and residual "
-          "freedom beyond them). tilth repeats a run exactly, so centre runs that share their "
-          "settings give no pure error; runs that differ in what is not a factor (a bed's "
-          "seed) would.\n";
+          "freedom beyond them: two or more centre runs made to differ by "
+          "design.replicate_by, e.g. each with its own bed seed).\n";
   std::string sig;
   for (std::size_t j = 1; j < fit.terms.size(); ++j)
     if (std::isfinite(fit.tests[j].p) && fit.tests[j].p < 0.05)

@@ -14,6 +14,7 @@ std::vector<scene::Override> Run::overrides(const StudyFile& s) const {
   for (const auto& [key, value] : s.fixed) o.push_back({key, value});
   for (std::size_t f = 0; f < s.factors.size(); ++f)
     o.push_back({s.factors[f].key, values[f]});
+  for (const scene::Override& e : extra) o.push_back(e);
   if (!bed_file.empty()) o.push_back({"bed.file", bed_file});
   return o;
 }
@@ -22,6 +23,7 @@ std::string Run::label(const StudyFile& s) const {
   std::string l;
   for (std::size_t f = 0; f < s.factors.size(); ++f)
     l += fmt::format("{}{}={}", f ? " " : "", s.factors[f].key, values[f]);
+  for (const scene::Override& e : extra) l += fmt::format(" {}={}", e.key, e.value);
   return l;
 }
 
@@ -81,6 +83,12 @@ std::vector<Run> design_runs(const StudyFile& s) {
       const Eigen::VectorXd row = x.row(i).transpose();
       runs.push_back(coded_run(s, runs, std::vector<double>(row.data(), row.data() + row.size()),
                                roles[static_cast<std::size_t>(i)]));
+    }
+    // Replicated centre runs: the j-th gets replicate_by = j + 1.
+    if (!s.replicate_by.empty()) {
+      int j = 0;
+      for (Run& r : runs)
+        if (r.role == "centre") r.extra.push_back({s.replicate_by, std::to_string(++j)});
     }
     // The reference: the first centre run, else the first run.
     auto c = std::find_if(runs.begin(), runs.end(), [](const Run& r) { return r.role == "centre"; });

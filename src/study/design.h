@@ -22,6 +22,8 @@ struct Run {
   // the design), "centre", "axial", "path" (steepest ascent), "confirmation".
   std::vector<double> coded;
   std::string role;
+  // Settings that are not factors: a replicated centre run's design.replicate_by value.
+  std::vector<scene::Override> extra;
   bool reference = false;
   // A bed file of its own (absolute path), when the run's settings change the bed's recipe
   // (study/runner.h, plan_beds); empty: the scene's bed.file.

@@ -141,6 +141,8 @@ void read_design(const scene::Document& doc, const YAML::Node& n, StudyFile& s) 
     if (key == "type") continue;
     if (key == "centre" && centre_ok) {
       s.centre_runs = count(doc, it->second, sub, 0, 20);
+    } else if (key == "replicate_by" && centre_ok) {
+      s.replicate_by = scalar(doc, it->second, sub, "a scene key, e.g. bed.fill.seed");
     } else if (key == "axial" && s.design == Design::kCentralComposite) {
       const std::string a = scalar(doc, it->second, sub, "rotatable or face_centred");
       if (a != "rotatable" && a != "face_centred")
@@ -159,12 +161,24 @@ void read_design(const scene::Document& doc, const YAML::Node& n, StudyFile& s) 
                                      t));
     } else {
       throw InputError(doc.where(it->first, sub),
-                       fmt::format("design: '{}' is not a setting of a {} design (centre: "
-                                   "designed experiments; axial: central_composite; steps, "
-                                   "step: steepest_ascent)",
+                       fmt::format("design: '{}' is not a setting of a {} design (centre, "
+                                   "replicate_by: designed experiments; axial: "
+                                   "central_composite; steps, step: steepest_ascent)",
                                    key, d));
     }
   }
+  // Identical runs give identical results: more than one centre run measures nothing unless
+  // something that is not a factor makes them differ.
+  if (s.centre_runs > 1 && s.replicate_by.empty())
+    throw InputError(doc.where(n["centre"], "design.centre"),
+                     fmt::format("design.centre: {} centre runs with the same settings would give "
+                                 "the same result {} times (tilth repeats a run exactly); name "
+                                 "design.replicate_by (e.g. bed.fill.seed) to make them differ "
+                                 "and measure pure error, or use centre: 1",
+                                 s.centre_runs, s.centre_runs));
+  if (!s.replicate_by.empty() && s.centre_runs < 2)
+    throw InputError(doc.where(n["replicate_by"], "design.replicate_by"),
+                     "design.replicate_by: needs centre: 2 or more (the runs it makes differ)");
 }
 
 }  // namespace

@@ -68,6 +68,10 @@ struct StudyFile {
   // units), and the response analysed with an optional target (the setting that reaches it
   // is run as a confirmation run; steepest ascent heads towards it).
   std::size_t centre_runs = 0;
+  // The key that makes centre runs differ (e.g. bed.fill.seed: centre run j gets j + 1), so
+  // that they measure pure error; tilth repeats identical runs exactly. Empty: none, and
+  // then at most one centre run.
+  std::string replicate_by;
   bool face_centred = false;
   std::size_t path_steps = 0;
   double path_step = 1.0;

@@ -137,6 +137,10 @@ TEST(StudyFile, BadStudiesAreLocatedErrors) {
            "analysis: {response: draft}\n",
        "analysis_unknown_response.yaml:6:22: error: analysis.response: 'draft' is not one of the "
        "study's responses"},
+      {"identical_centre_runs",
+       head + "design: {type: factorial, centre: 3}\nvary: {time.end: [0.04 s, 0.05 s]}\n" + resp,
+       "identical_centre_runs.yaml:3:35: error: design.centre: 3 centre runs with the same "
+       "settings would give the same result 3 times"},
       {"analysis_of_a_grid",
        head + "vary: {time.end: [0.05 s]}\nreference: {time.end: 0.05 s}\n" + resp +
            "analysis: {response: e}\n",
@@ -190,6 +194,14 @@ TEST(StudyDesign, DesignedExperimentsRunTheirCodedDesignOnTheLevels) {
   EXPECT_EQ(runs[8].role, "centre");
   EXPECT_TRUE(runs[8].reference);
   EXPECT_FALSE(runs[9].reference);
+  // Replicated centre runs differ by the replicate_by key: 1, 2.
+  s.replicate_by = "bed.fill.seed";
+  const std::vector<study::Run> rep = design_runs(s);
+  EXPECT_EQ(rep[8].label(s), "depth=100 mm time.coupling=2 bed.fill.seed=1");
+  EXPECT_EQ(rep[9].label(s), "depth=100 mm time.coupling=2 bed.fill.seed=2");
+  EXPECT_EQ(rep[0].label(s), "depth=50 mm time.coupling=1");
+  EXPECT_EQ(rep[9].overrides(s).back().key, "bed.fill.seed");
+  s.replicate_by.clear();
   s.design = Design::kPlackettBurman;
   s.centre_runs = 0;
   const std::vector<study::Run> pb = design_runs(s);
