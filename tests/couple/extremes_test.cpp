@@ -138,6 +138,45 @@ TEST(Extremes, SoftSoilHitAtTenMetresPerSecond) {
 // it): 2.5e-4 s, fine for 10 mm (T_R 1.6 ms), is refused for 1 mm (T_R 0.16 ms); dt auto
 // takes the small ones' step, and the run creates no energy: what moves after 0.1 s is less
 // than the potential energy the small spheres fell through.
+// A soil a hundredth as stiff as SPEC M1's (G = 1e4 Pa) cannot carry a 0.2 m bed of
+// itself: settling stops at the pair overlap bound, and the message blames the weight and
+// the modulus, not the step (scenes/studies/tine_shear_modulus.yaml met it; the generic
+// message told the user to reduce dt, which does not help). SPEC's G settles.
+TEST(Extremes, SoilTooSoftToCarryItsWeightIsRefusedForThatReason) {
+  TempDir dir;
+  auto scene = [&](const std::string& g) {
+    return dir.write("soft.yaml", fmt::format(R"(tilth: 1
+time: {{end: 0.01 s}}
+bed:
+  dt: 2.5e-4 s
+  materials:
+    soil: {{density: 2300 kg/m^3, shear_modulus: {g}, poisson: 0.38}}
+    steel: {{density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}}
+  pairs:
+    soil-soil: {{restitution: 0.37, friction: 0.44, rolling_friction: 0.12}}
+    soil-steel: {{restitution: 0.25, friction: 0.81, rolling_friction: 0.22}}
+  bin: {{size: [0.3 m, 0.3 m, 0.4 m], material: steel}}
+  fill: {{material: soil, radius: 10 mm, height: 0.26 m, settle: {{max_time: 0.6 s}}}}
+  max_overlap: 0.5
+)",
+                                              fmt::arg("g", g)));
+  };
+  model::Model soft = testing::compile_scene(scene("1e4 Pa"));
+  couple::BedReport report;
+  try {
+    couple::prepare_bed(*soft.bed, report);
+    ADD_FAILURE() << "a bed of G = 1e4 Pa soil settled";
+  } catch (const NumericalError& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", what.c_str());
+    EXPECT_NE(what.find("likely cause: the bed's own weight"), std::string::npos) << what;
+    EXPECT_NE(what.find("raise their shear modulus"), std::string::npos) << what;
+    EXPECT_EQ(what.find("reduce dt"), std::string::npos) << what;
+  }
+  model::Model firm = testing::compile_scene(scene("1e6 Pa"));
+  EXPECT_NO_THROW(couple::prepare_bed(*firm.bed, report));
+}
+
 TEST(Extremes, LargestAndSmallestSizeInOneBed) {
   TempDir dir;
   auto scene = [&](const std::string& dt) {
