@@ -76,3 +76,7 @@ output:
   # A bending test has no steady part: its result is the peak (signals."nose.soil_fz".max),
   # so no signal's steadiness is warned about.
   steady: {signals: []}
+  # The bin is a box around the rig, 10 mm from the supports' and the nose's ends: no
+  # particle is pushed against its walls, so the soil-bin wall check (a working depth, here
+  # the 17 mm the links reach below the straw's top) only warns of the box itself.
+  wall_margin: 0 m
