@@ -45,6 +45,8 @@ int study_command(const StudyOptions& opt) {
       std::find_if(runs.begin(), runs.end(), [](const study::Run& r) { return r.reference; });
   if (ref == runs.end())
     throw InputError(s.reference_where, "reference: no run of the design has it");
+  // By index: follow-up runs are appended to `runs` later, which moves its elements.
+  const std::size_t ref_index = ref->index;
   study::validate_against_scene(s, runs);
   if (opt.plan) {
     fmt::print("study {}: {} runs of {} ({} design), all checked against the scene{}:\n", s.name,
@@ -98,17 +100,17 @@ int study_command(const StudyOptions& opt) {
     }
     analysis_file = study::write_analysis(s, runs, results, a, out.string());
   }
-  const study::ReportFiles files = study::write_report(s, runs, results, ref->index, out.string());
+  const study::ReportFiles files = study::write_report(s, runs, results, ref_index, out.string());
   fmt::print("study {}: {} (table), {} (Markdown)", s.name, files.csv, files.markdown);
   for (const std::string& p : files.plots) fmt::print(", {}", p);
   if (!analysis_file.empty()) fmt::print(", {} (the model)", analysis_file);
   fmt::print("\n");
   if (!files.plot_note.empty()) fmt::print("note: {}\n", files.plot_note);
-  const study::RunResult& r = results[ref->index];
+  const study::RunResult& r = results[ref_index];
   if (r.exit_code != 0)
     throw NumericalError(0.0, fmt::format("study {}: the reference run {} did not complete "
                                           "(exit {}: {}), so no errors can be given",
-                                          s.name, ref->name, r.exit_code, r.message));
+                                          s.name, runs[ref_index].name, r.exit_code, r.message));
   return kExitOk;
 }
 
