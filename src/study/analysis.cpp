@@ -113,7 +113,12 @@ std::vector<Run> follow_up_runs(const StudyFile& s, const std::vector<Run>& runs
   const std::size_t k = s.factors.size();
   if (s.design == Design::kSteepestAscent) {
     const double target = s.has_target ? s.target : std::numeric_limits<double>::infinity();
-    const Eigen::MatrixXd path = doe::steepest_path(a.fit, k, target, s.path_steps, s.path_step);
+    Eigen::MatrixXd path;
+    try {
+      path = doe::steepest_path(a.fit, k, target, s.path_steps, s.path_step);
+    } catch (const std::invalid_argument&) {
+      return more;  // a flat model has no path; analysis.md says so
+    }
     for (Eigen::Index i = 0; i < path.rows(); ++i) add(path.row(i).transpose(), "path");
   } else if (a.has_setting) {
     add(a.setting, "confirmation");
@@ -210,6 +215,8 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
                       s.has_target ? fmt::format("towards {} = {}", resp.name, num(s.target))
                                    : std::string("of ") + resp.name,
                       num(s.path_step), head, observed("path"));
+    if (observed("path").empty())
+      md += "\nNo path: the first-order model is flat (every main effect is zero).\n";
   }
   if (a.has_setting) {
     md += fmt::format("\nTarget {} = {}: the model reaches {} at {} (coded {}){}.\n\n{}{}",
