@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include <omp.h>
@@ -477,27 +476,15 @@ std::string describe_particle(const Model& model, const State& s, std::size_t i)
                     m.point.z(), m.approach, model.dt(), est.rayleigh_time));
   }
   const bool pair = r.worst.ov >= max_ov * 0.999 && r.worst.a != kNone && r.worst.b != kNone;
-  // The pair's indices (Worst holds particle ids).
-  std::size_t ia = s.n, ib = s.n;
-  for (std::size_t i = 0; pair && i < s.n; ++i) {
-    if (s.id[i] == r.worst.a) ia = i;
-    if (s.id[i] == r.worst.b) ib = i;
-  }
-  if (ia < s.n && ib < s.n) {
-    // Whether the bed's own weight explains it: the weight of a column of spheres from the
-    // pair up to the bed's top, on one Hertz contact, overlaps it by
-    // delta = (3 F / (4 E* sqrt(R*)))^(2/3) (Hertz; a column overestimates the load of one
-    // contact in a packing, so only an estimate above half the bound is blamed on weight).
-    const std::size_t a = ia, b = ib;
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < s.n; ++i) top = std::max(top, s.z[i] + s.radius[i]);
-    const double ra = s.radius[a], rb = s.radius[b];
-    const double column = std::max(0.0, top - std::max(s.z[a], s.z[b])) / (ra + rb);
-    const double weight = column * 0.5 * (s.mass[a] + s.mass[b]) * model.gravity().norm();
-    const double e_star = model.pair(s.material[a], s.material[b]).e_star;
-    const double delta =
-        std::pow(3.0 * weight / (4.0 * e_star * std::sqrt(ra * rb / (ra + rb))), 2.0 / 3.0);
-    if (delta / (ra + rb) > 0.5 * model.spec().max_overlap_fraction)
+  if (pair) {
+    // Whether the bed's own weight explains it; the estimate is an upper one, so only one
+    // above half the bound is blamed on the weight. (Worst holds ids, not indices.)
+    IdIndexMap index;
+    index.refresh(s);
+    const std::uint32_t a = index[r.worst.a], b = index[r.worst.b];
+    const WeightOverlap w = a != kNone && b != kNone ? weight_overlap(model, s, a, b)
+                                                     : WeightOverlap{};
+    if (w.fraction > 0.5 * model.spec().max_overlap_fraction)
       throw NumericalError(
           s.time,
           fmt::format("dem: overlap of {:.3g} of the radii sum (bound {:.3g}) between particles "
@@ -508,8 +495,7 @@ std::string describe_particle(const Model& model, const State& s, std::size_t i)
                       "raise their shear modulus, make the bed shallower or allow deeper "
                       "overlaps (bed.max_overlap); a smaller dt will not help",
                       max_ov, model.spec().max_overlap_fraction, r.worst.a, r.worst.b, s.time,
-                      column, weight,
-                      e_star, delta / (ra + rb)));
+                      w.column, w.weight, w.e_star, w.fraction));
   }
   throw NumericalError(
       s.time,

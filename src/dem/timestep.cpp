@@ -22,6 +22,20 @@ double hertz_peak_overlap(double e_star, double r_star, double m_star, double v)
   return std::pow(15.0 * m_star * v * v / (16.0 * e_star * std::sqrt(r_star)), 0.4);
 }
 
+WeightOverlap weight_overlap(const Model& model, const State& s, std::size_t a, std::size_t b) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.n; ++i) top = std::max(top, s.z[i] + s.radius[i]);
+  const double ra = s.radius[a], rb = s.radius[b];
+  WeightOverlap w;
+  w.column = std::max(0.0, top - std::max(s.z[a], s.z[b])) / (ra + rb);
+  w.weight = w.column * 0.5 * (s.mass[a] + s.mass[b]) * model.gravity().norm();
+  w.e_star = model.pair(s.material[a], s.material[b]).e_star;
+  const double delta =
+      std::pow(3.0 * w.weight / (4.0 * w.e_star * std::sqrt(ra * rb / (ra + rb))), 2.0 / 3.0);
+  w.fraction = delta / (ra + rb);
+  return w;
+}
+
 double hertz_contact_time(double e_star, double r_star, double m_star, double v) {
   return 2.868 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2);
 }

@@ -25,6 +25,18 @@ double rayleigh_time(const Material& m, double radius);
 double hertz_contact_time(double e_star, double r_star, double m_star, double v);
 double hertz_peak_overlap(double e_star, double r_star, double m_star, double v);
 
+// The overlap the bed's own weight gives the contact of particles a and b (indices): the
+// weight of a column of such spheres from the pair up to the bed's top on that one Hertz
+// contact, delta = (3 F / (4 E* sqrt(R*)))^(2/3). A column overestimates the load of one
+// contact in a packing: an upper estimate, used to tell a bed too soft for its weight.
+struct WeightOverlap {
+  double column = 0.0;    // spheres above the pair
+  double weight = 0.0;    // N, their weight
+  double e_star = 0.0;    // Pa, the pair's contact modulus
+  double fraction = 0.0;  // -, delta / (R_a + R_b)
+};
+WeightOverlap weight_overlap(const Model& model, const State& s, std::size_t a, std::size_t b);
+
 // Fraction of the smallest Rayleigh time that `dt: auto` picks.
 inline constexpr double kAutoDtFraction = 0.2;
 // A dt above min(kRayleighLimit T_R, kHertzLimit t_c) is refused (times Model dt_safety).
