@@ -144,24 +144,19 @@ TEST(Extremes, SoftSoilHitAtTenMetresPerSecond) {
 // message told the user to reduce dt, which does not help). SPEC's G settles.
 TEST(Extremes, SoilTooSoftToCarryItsWeightIsRefusedForThatReason) {
   TempDir dir;
-  auto scene = [&](const std::string& g) {
-    return dir.write("soft.yaml", fmt::format(R"(tilth: 1
+  const std::string path = dir.write("soft.yaml", fmt::format(R"(tilth: 1
 time: {{end: 0.01 s}}
 bed:
   dt: 2.5e-4 s
-  materials:
-    soil: {{density: 2300 kg/m^3, shear_modulus: {g}, poisson: 0.38}}
-    steel: {{density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}}
-  pairs:
-    soil-soil: {{restitution: 0.37, friction: 0.44, rolling_friction: 0.12}}
-    soil-steel: {{restitution: 0.25, friction: 0.81, rolling_friction: 0.22}}
-  bin: {{size: [0.3 m, 0.3 m, 0.4 m], material: steel}}
+{m1}  bin: {{size: [0.3 m, 0.3 m, 0.4 m], material: steel}}
   fill: {{material: soil, radius: 10 mm, height: 0.26 m, settle: {{max_time: 0.6 s}}}}
   max_overlap: 0.5
 )",
-                                              fmt::arg("g", g)));
+                                                             fmt::arg("m1", testing::kM1SoilAndSteel)));
+  auto scene = [&](const std::string& g) {
+    return testing::compile_scene(path, {{"bed.materials.soil.shear_modulus", g}});
   };
-  model::Model soft = testing::compile_scene(scene("1e4 Pa"));
+  model::Model soft = scene("1e4 Pa");
   couple::BedReport report;
   try {
     couple::prepare_bed(*soft.bed, report);
@@ -173,7 +168,7 @@ bed:
     EXPECT_NE(what.find("raise their shear modulus"), std::string::npos) << what;
     EXPECT_EQ(what.find("reduce dt"), std::string::npos) << what;
   }
-  model::Model firm = testing::compile_scene(scene("1e6 Pa"));
+  model::Model firm = scene("1e6 Pa");
   EXPECT_NO_THROW(couple::prepare_bed(*firm.bed, report));
 }
 

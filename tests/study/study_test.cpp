@@ -247,6 +247,12 @@ std::string read(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// `tilth study STUDY --jobs 2 --out DIR/out`, its output into DIR/log.
+std::string study_command(const TempDir& dir, const std::string& study) {
+  return std::string(TILTH_PROGRAM) + " study " + study + " --jobs 2 --out " +
+         (dir.path() / "out").string() + " > " + (dir.path() / "log").string() + " 2>&1";
+}
+
 // The whole program: three runs, two at a time; the tightest overlap bound (1 % of the radii,
 // less than ten layers of soil press their lowest spheres together) stops its run (exit 3),
 // which the study keeps as a result; a second study resumes every run.
@@ -255,8 +261,7 @@ TEST(StudyRunner, WholeStudyKeepsUnstableRunsAndResumes) {
   dir.write("scene.yaml", small_bed_scene());
   const std::string study = dir.write("study.yaml", kStudy);
   const std::filesystem::path out = dir.path() / "out";
-  const std::string cmd = std::string(TILTH_PROGRAM) + " study " + study + " --jobs 2 --out " +
-                          out.string() + " > " + (dir.path() / "log").string() + " 2>&1";
+  const std::string cmd = study_command(dir, study);
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.path() / "log");
   const std::string csv = read(out / "study.csv");
   std::printf("%s", csv.c_str());
@@ -326,8 +331,7 @@ analysis: {response: energy, target: 0.02}
 threads: 1
 )");
   const std::filesystem::path out = dir.path() / "out";
-  const std::string cmd = std::string(TILTH_PROGRAM) + " study " + study + " --jobs 2 --out " +
-                          out.string() + " > " + (dir.path() / "log").string() + " 2>&1";
+  const std::string cmd = study_command(dir, study);
   ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.path() / "log");
   const std::string md = read(out / "analysis.md");
   std::printf("%s", md.c_str());
