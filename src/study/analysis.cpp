@@ -25,6 +25,11 @@ std::vector<std::string> letters(std::size_t k) {
 
 bool follow_up(const Run& r) { return r.role == "path" || r.role == "confirmation"; }
 
+// A designed run's coded setting as a vector.
+Eigen::Map<const Eigen::VectorXd> coded(const Run& r) {
+  return {r.coded.data(), static_cast<Eigen::Index>(r.coded.size())};
+}
+
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "–"; }
 
 std::string p_value(double p) {
@@ -80,9 +85,7 @@ Analysis analyse(const StudyFile& s, const std::vector<Run>& runs,
   Eigen::MatrixXd x(static_cast<Eigen::Index>(a.used.size()), static_cast<Eigen::Index>(k));
   Eigen::VectorXd y(static_cast<Eigen::Index>(a.used.size()));
   for (std::size_t r = 0; r < a.used.size(); ++r) {
-    const Run& run = runs[a.used[r]];
-    for (std::size_t f = 0; f < k; ++f)
-      x(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(f)) = run.coded[f];
+    x.row(static_cast<Eigen::Index>(r)) = coded(runs[a.used[r]]).transpose();
     y(static_cast<Eigen::Index>(r)) = results[a.used[r]].responses[s.analysed];
   }
   try {
@@ -193,8 +196,7 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
     std::string t;
     for (std::size_t i = 0; i < runs.size(); ++i) {
       if (runs[i].role != role) continue;
-      Eigen::VectorXd x(static_cast<Eigen::Index>(k));
-      for (std::size_t f = 0; f < k; ++f) x(static_cast<Eigen::Index>(f)) = runs[i].coded[f];
+      const Eigen::VectorXd x = coded(runs[i]);
       const RunResult& r = results[i];
       const double y = r.responses[s.analysed], yp = fit.predict(x);
       t += fmt::format("| {} | {} | {} | {} | {} |\n", runs[i].name, values_text(s, x), num(yp),
@@ -207,6 +209,7 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
   };
   const std::string head = "| run | setting | predicted | observed | observed - predicted |\n|---|---|---|---|---|\n";
   if (s.design == Design::kSteepestAscent) {
+    const std::string path_rows = observed("path");
     md += fmt::format("\nPath of steepest {} {} (each step moves the factor with the largest "
                       "coefficient by {} coded units):\n\n{}{}",
                       s.has_target && fit.predict(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k))) > s.target
@@ -214,8 +217,8 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
                           : "ascent",
                       s.has_target ? fmt::format("towards {} = {}", resp.name, num(s.target))
                                    : std::string("of ") + resp.name,
-                      num(s.path_step), head, observed("path"));
-    if (observed("path").empty())
+                      num(s.path_step), head, path_rows);
+    if (path_rows.empty())
       md += "\nNo path: the first-order model is flat (every main effect is zero).\n";
   }
   if (a.has_setting) {

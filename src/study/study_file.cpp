@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -69,6 +70,14 @@ std::vector<std::size_t> pick(const scene::Document& doc, const YAML::Node& n,
                                      "every varied key)",
                                      path, factors[f].key));
   return idx;
+}
+
+// A whole scalar read as a finite number ("2.75", "1e-3"); nothing when it is not one.
+std::optional<double> plain_number(const std::string& t) {
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end == t.c_str() || *end != 0 || !std::isfinite(v)) return std::nullopt;
+  return v;
 }
 
 // A level of a designed experiment: a number and an optional unit, "1e10 N/m^3" -> (1e10,
@@ -153,12 +162,12 @@ void read_design(const scene::Document& doc, const YAML::Node& n, StudyFile& s) 
       s.path_steps = count(doc, it->second, sub, 1, 50);
     } else if (key == "step" && s.design == Design::kSteepestAscent) {
       const std::string t = scalar(doc, it->second, sub, "a number of coded units");
-      char* end = nullptr;
-      s.path_step = std::strtod(t.c_str(), &end);
-      if (end == t.c_str() || *end != 0 || !(s.path_step > 0.0))
+      const std::optional<double> v = plain_number(t);
+      if (!v || !(*v > 0.0))
         throw InputError(doc.where(it->second, sub),
                          fmt::format("{}: expected a step above 0 in coded units (got '{}')", sub,
                                      t));
+      s.path_step = *v;
     } else {
       throw InputError(doc.where(it->first, sub),
                        fmt::format("design: '{}' is not a setting of a {} design (centre, "
@@ -354,12 +363,12 @@ StudyFile load_study(const std::string& path) {
         s.analysed = k;
       } else if (key == "target") {
         const std::string t = scalar(doc, it->second, sub, "a number");
-        char* end = nullptr;
-        s.target = std::strtod(t.c_str(), &end);
-        if (end == t.c_str() || *end != 0 || !std::isfinite(s.target))
+        const std::optional<double> v = plain_number(t);
+        if (!v)
           throw InputError(doc.where(it->second, sub),
                            fmt::format("{}: expected a number in the response's units (got '{}')",
                                        sub, t));
+        s.target = *v;
         s.has_target = true;
       } else {
         throw InputError(doc.where(it->first, sub),
