@@ -31,7 +31,7 @@ struct RenderOptions {
 struct StudyOptions {
   std::string file;
   int jobs = 1;
-  std::string out;  // empty: out/studies/<study name>
+  std::string out;    // empty: out/studies/<study name>
   bool plan = false;  // check the study and list its runs; run nothing
 };
 

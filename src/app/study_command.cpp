@@ -73,9 +73,8 @@ int study_command(const StudyOptions& opt) {
   fmt::print(
       "study {}: {} runs of {} ({} design), {} at a time with {} thread{} each on {} "
       "cores; reference run {} ({}); outputs in {}/\n",
-      s.name, runs.size(), s.scene, study::design_name(s.design),
-      ro.jobs, ro.threads, ro.threads == 1 ? "" : "s", cores, ref->name, ref->label(s),
-      out.string());
+      s.name, runs.size(), s.scene, study::design_name(s.design), ro.jobs, ro.threads,
+      ro.threads == 1 ? "" : "s", cores, ref->name, ref->label(s), out.string());
   if (ro.jobs * ro.threads > cores)
     fmt::print(
         "note: {} jobs x {} threads is more than the {} cores: runs will slow each other "

@@ -482,8 +482,8 @@ std::string describe_particle(const Model& model, const State& s, std::size_t i)
     IdIndexMap index;
     index.refresh(s);
     const std::uint32_t a = index[r.worst.a], b = index[r.worst.b];
-    const WeightOverlap w = a != kNone && b != kNone ? weight_overlap(model, s, a, b)
-                                                     : WeightOverlap{};
+    const WeightOverlap w =
+        a != kNone && b != kNone ? weight_overlap(model, s, a, b) : WeightOverlap{};
     if (w.fraction > 0.5 * model.spec().max_overlap_fraction)
       throw NumericalError(
           s.time,
@@ -505,7 +505,7 @@ std::string describe_particle(const Model& model, const State& s, std::size_t i)
                   "Hertz contact time {:.3g} s); reduce dt or the wall speed",
                   max_ov, model.spec().max_overlap_fraction,
                   pair ? fmt::format(" between particles {} and {}", r.worst.a, r.worst.b)
-                      : std::string(" at a wall"),
+                       : std::string(" at a wall"),
                   s.time, model.dt(), est.rayleigh_time, est.hertz_time));
 }
 

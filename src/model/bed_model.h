@@ -33,7 +33,7 @@ struct BondModel {
 struct BedModel {
   scene::BedSpec spec;
   std::shared_ptr<const dem::Model> dem;  // const for the whole run
-  double prepare_dt = 0.0;                // s, the step the bed is prepared with (bed.prepare_dt or dt)
+  double prepare_dt = 0.0;                // s, the step it is prepared with (prepare_dt or dt)
   std::vector<dem::ParticleKind> kinds;   // what the fill makes (for the step estimate)
   dem::StepEstimate step;                 // Rayleigh and Hertz estimates, chosen dt
   bool dt_auto = false;

@@ -135,15 +135,16 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
   const std::size_t k = s.factors.size();
   const std::vector<std::string> names = letters(k);
   const Response& resp = s.responses[s.analysed];
-  std::string md = fmt::format("# Analysis of study {}: {}\n\n{} design on scene `{}`. Coded "
-                               "levels -1 and +1 are each factor's low and high value:\n\n",
-                               s.name, resp.name, design_name(s.design), s.scene);
+  std::string md = fmt::format(
+      "# Analysis of study {}: {}\n\n{} design on scene `{}`. Coded "
+      "levels -1 and +1 are each factor's low and high value:\n\n",
+      s.name, resp.name, design_name(s.design), s.scene);
   for (std::size_t f = 0; f < k; ++f)
     md += fmt::format("- {} = `{}`: {} .. {}\n", names[f], s.factors[f].key, s.factors[f].values[0],
                       s.factors[f].values[1]);
   if (!a.fitted) {
-    md += fmt::format("\nNo model fitted: {} ({} runs gave the response, {} did not).\n",
-                      a.why_not, a.used.size(), a.dropped.size());
+    md += fmt::format("\nNo model fitted: {} ({} runs gave the response, {} did not).\n", a.why_not,
+                      a.used.size(), a.dropped.size());
     const std::string path = (fs::path(out) / "analysis.md").string();
     post::write_atomically(path, md);
     return path;
@@ -155,14 +156,17 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
       : a.order == doe::ModelOrder::kInteraction ? "main effects and two-factor interactions"
                                                  : "full quadratic",
       fit.runs,
-      a.dropped.empty() ? ""
-                        : fmt::format(" ({} runs left out: they did not complete)", a.dropped.size()));
-  md += "| term | coefficient | effect (low to high) | sum of squares | F | p |\n|---|---|---|---|---|---|\n";
+      a.dropped.empty()
+          ? ""
+          : fmt::format(" ({} runs left out: they did not complete)", a.dropped.size()));
+  md +=
+      "| term | coefficient | effect (low to high) | sum of squares | F | p "
+      "|\n|---|---|---|---|---|---|\n";
   for (std::size_t j = 0; j < fit.terms.size(); ++j) {
     const doe::TermTest& t = fit.tests[j];
     const bool intercept = fit.terms[j].factors.empty();
-    const bool square = fit.terms[j].factors.size() == 2 &&
-                        fit.terms[j].factors[0] == fit.terms[j].factors[1];
+    const bool square =
+        fit.terms[j].factors.size() == 2 && fit.terms[j].factors[0] == fit.terms[j].factors[1];
     md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", fit.terms[j].name(names),
                       num(t.coefficient), intercept || square ? "–" : num(t.effect),
                       intercept ? "–" : num(t.sum_of_squares), intercept ? "–" : num(t.f),
@@ -177,15 +181,17 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
     md += "\nThe model uses every run: no residual freedom, so no F or p (add centre runs).\n";
   const doe::LackOfFit& lof = fit.lack_of_fit;
   if (lof.available)
-    md += fmt::format("\nLack of fit: {} on {} degrees of freedom against pure error {} on {} "
-                      "(the repeated runs); F = {}, {}{}.\n",
-                      num(lof.ss_lack_of_fit), lof.df_lack_of_fit, num(lof.ss_pure_error),
-                      lof.df_pure_error, num(lof.f), p_clause(lof.p),
-                      lof.p < 0.05 ? ": the model does not fit within the runs' own scatter" : "");
+    md += fmt::format(
+        "\nLack of fit: {} on {} degrees of freedom against pure error {} on {} "
+        "(the repeated runs); F = {}, {}{}.\n",
+        num(lof.ss_lack_of_fit), lof.df_lack_of_fit, num(lof.ss_pure_error), lof.df_pure_error,
+        num(lof.f), p_clause(lof.p),
+        lof.p < 0.05 ? ": the model does not fit within the runs' own scatter" : "");
   else
-    md += "\nLack of fit: not testable (it needs repeated runs that differ, and residual "
-          "freedom beyond them: two or more centre runs made to differ by "
-          "design.replicate_by, e.g. each with its own bed seed).\n";
+    md +=
+        "\nLack of fit: not testable (it needs repeated runs that differ, and residual "
+        "freedom beyond them: two or more centre runs made to differ by "
+        "design.replicate_by, e.g. each with its own bed seed).\n";
   std::string sig;
   for (std::size_t j = 1; j < fit.terms.size(); ++j)
     if (std::isfinite(fit.tests[j].p) && fit.tests[j].p < 0.05)
@@ -207,33 +213,36 @@ std::string write_analysis(const StudyFile& s, const std::vector<Run>& runs,
     }
     return t;
   };
-  const std::string head = "| run | setting | predicted | observed | observed - predicted |\n|---|---|---|---|---|\n";
+  const std::string head =
+      "| run | setting | predicted | observed | observed - predicted |\n|---|---|---|---|---|\n";
   if (s.design == Design::kSteepestAscent) {
     const std::string path_rows = observed("path");
-    md += fmt::format("\nPath of steepest {} {} (each step moves the factor with the largest "
-                      "coefficient by {} coded units):\n\n{}{}",
-                      s.has_target && fit.predict(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k))) > s.target
-                          ? "descent"
-                          : "ascent",
-                      s.has_target ? fmt::format("towards {} = {}", resp.name, num(s.target))
-                                   : std::string("of ") + resp.name,
-                      num(s.path_step), head, path_rows);
+    md += fmt::format(
+        "\nPath of steepest {} {} (each step moves the factor with the largest "
+        "coefficient by {} coded units):\n\n{}{}",
+        s.has_target && fit.predict(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(k))) > s.target
+            ? "descent"
+            : "ascent",
+        s.has_target ? fmt::format("towards {} = {}", resp.name, num(s.target))
+                     : std::string("of ") + resp.name,
+        num(s.path_step), head, path_rows);
     if (path_rows.empty())
       md += "\nNo path: the first-order model is flat (every main effect is zero).\n";
   }
   if (a.has_setting) {
-    md += fmt::format("\nTarget {} = {}: the model reaches {} at {} (coded {}){}.\n\n{}{}",
-                      resp.name, num(s.target), num(a.predicted), values_text(s, a.setting),
-                      [&] {
-                        std::string c;
-                        for (Eigen::Index f = 0; f < a.setting.size(); ++f)
-                          c += fmt::format("{}{:.3f}", f ? ", " : "", a.setting(f));
-                        return c;
-                      }(),
-                      std::abs(a.predicted - s.target) > 1e-9 * std::max(1.0, std::abs(s.target))
-                          ? " (the closest it comes within the design's region)"
-                          : "",
-                      head, observed("confirmation"));
+    md += fmt::format(
+        "\nTarget {} = {}: the model reaches {} at {} (coded {}){}.\n\n{}{}", resp.name,
+        num(s.target), num(a.predicted), values_text(s, a.setting),
+        [&] {
+          std::string c;
+          for (Eigen::Index f = 0; f < a.setting.size(); ++f)
+            c += fmt::format("{}{:.3f}", f ? ", " : "", a.setting(f));
+          return c;
+        }(),
+        std::abs(a.predicted - s.target) > 1e-9 * std::max(1.0, std::abs(s.target))
+            ? " (the closest it comes within the design's region)"
+            : "",
+        head, observed("confirmation"));
   }
   const std::string path = (fs::path(out) / "analysis.md").string();
   post::write_atomically(path, md);

@@ -19,14 +19,14 @@ namespace tilth::study {
 
 struct Analysis {
   bool fitted = false;
-  std::string why_not;             // when not fitted: why
+  std::string why_not;  // when not fitted: why
   doe::ModelOrder order = doe::ModelOrder::kLinear;
   doe::ModelFit fit;
-  std::vector<std::size_t> used;    // the runs fitted (completed runs of the design)
-  std::vector<std::size_t> dropped; // runs of the design that gave no response
-  bool has_setting = false;         // the setting for the target
-  Eigen::VectorXd setting;          // coded
-  double predicted = 0.0;           // the model's response there
+  std::vector<std::size_t> used;     // the runs fitted (completed runs of the design)
+  std::vector<std::size_t> dropped;  // runs of the design that gave no response
+  bool has_setting = false;          // the setting for the target
+  Eigen::VectorXd setting;           // coded
+  double predicted = 0.0;            // the model's response there
 };
 
 // The model a design fits: main effects for screening and steepest ascent, main effects and

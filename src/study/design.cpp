@@ -12,8 +12,7 @@ namespace tilth::study {
 std::vector<scene::Override> Run::overrides(const StudyFile& s) const {
   std::vector<scene::Override> o;
   for (const auto& [key, value] : s.fixed) o.push_back({key, value});
-  for (std::size_t f = 0; f < s.factors.size(); ++f)
-    o.push_back({s.factors[f].key, values[f]});
+  for (std::size_t f = 0; f < s.factors.size(); ++f) o.push_back({s.factors[f].key, values[f]});
   for (const scene::Override& e : extra) o.push_back(e);
   if (!bed_file.empty()) o.push_back({"bed.file", bed_file});
   return o;
@@ -43,8 +42,8 @@ std::pair<Eigen::MatrixXd, std::vector<std::string>> coded_matrix(const StudyFil
       x = doe::plackett_burman(k);
       break;
     case Design::kCentralComposite:
-      x = doe::central_composite(k, 0, s.face_centred ? doe::AxialDistance::kFaceCentred
-                                                      : doe::AxialDistance::kRotatable);
+      x = doe::central_composite(
+          k, 0, s.face_centred ? doe::AxialDistance::kFaceCentred : doe::AxialDistance::kRotatable);
       axial = 2 * k;
       break;
     case Design::kBoxBehnken:
@@ -57,7 +56,8 @@ std::pair<Eigen::MatrixXd, std::vector<std::string>> coded_matrix(const StudyFil
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(x.rows() + centre, x.cols());
   c.topRows(x.rows()) = x;
   std::vector<std::string> roles(static_cast<std::size_t>(c.rows()), "design");
-  for (std::size_t r = 0; r < axial; ++r) roles[static_cast<std::size_t>(x.rows()) - axial + r] = "axial";
+  for (std::size_t r = 0; r < axial; ++r)
+    roles[static_cast<std::size_t>(x.rows()) - axial + r] = "axial";
   for (Eigen::Index r = x.rows(); r < c.rows(); ++r) roles[static_cast<std::size_t>(r)] = "centre";
   return {c, roles};
 }
@@ -71,7 +71,8 @@ Run coded_run(const StudyFile& s, const std::vector<Run>& runs, const std::vecto
   r.name = fmt::format("{:03d}", r.index);
   r.coded = coded;
   r.role = role;
-  for (std::size_t f = 0; f < s.factors.size(); ++f) r.values.push_back(s.factors[f].value_at(coded[f]));
+  for (std::size_t f = 0; f < s.factors.size(); ++f)
+    r.values.push_back(s.factors[f].value_at(coded[f]));
   return r;
 }
 
@@ -91,7 +92,8 @@ std::vector<Run> design_runs(const StudyFile& s) {
         if (r.role == "centre") r.extra.push_back({s.replicate_by, std::to_string(++j)});
     }
     // The reference: the first centre run, else the first run.
-    auto c = std::find_if(runs.begin(), runs.end(), [](const Run& r) { return r.role == "centre"; });
+    auto c =
+        std::find_if(runs.begin(), runs.end(), [](const Run& r) { return r.role == "centre"; });
     (c == runs.end() ? runs.front() : *c).reference = true;
     return runs;
   }

@@ -123,9 +123,9 @@ std::size_t count(const scene::Document& doc, const YAML::Node& n, const std::st
   char* end = nullptr;
   const long v = std::strtol(t.c_str(), &end, 10);
   if (end == t.c_str() || *end != 0 || v < static_cast<long>(lo) || v > static_cast<long>(hi))
-    throw InputError(doc.where(n, path),
-                     fmt::format("{}: expected a whole number from {} to {} (got '{}')", path, lo,
-                                 hi, t));
+    throw InputError(
+        doc.where(n, path),
+        fmt::format("{}: expected a whole number from {} to {} (got '{}')", path, lo, hi, t));
   return static_cast<std::size_t>(v);
 }
 
@@ -164,9 +164,9 @@ void read_design(const scene::Document& doc, const YAML::Node& n, StudyFile& s) 
       const std::string t = scalar(doc, it->second, sub, "a number of coded units");
       const std::optional<double> v = plain_number(t);
       if (!v || !(*v > 0.0))
-        throw InputError(doc.where(it->second, sub),
-                         fmt::format("{}: expected a step above 0 in coded units (got '{}')", sub,
-                                     t));
+        throw InputError(
+            doc.where(it->second, sub),
+            fmt::format("{}: expected a step above 0 in coded units (got '{}')", sub, t));
       s.path_step = *v;
     } else {
       throw InputError(doc.where(it->first, sub),
@@ -211,9 +211,9 @@ StudyFile load_study(const std::string& path) {
   StudyFile s;
   s.file = path;
   s.name = std::filesystem::path(path).stem().string();
-  std::set<std::string> known = {"tilth_study", "name",      "scene", "design",  "vary", "baseline",
-                                 "reference",   "responses", "set",   "threads", "end",
-                                 "analysis"};
+  std::set<std::string> known = {"tilth_study", "name",     "scene",     "design",
+                                 "vary",        "baseline", "reference", "responses",
+                                 "set",         "threads",  "end",       "analysis"};
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = doc.key_name(it->first, "");
     if (!known.count(key))
@@ -287,10 +287,11 @@ StudyFile load_study(const std::string& path) {
   }
   if (s.coded()) {
     const std::size_t k = s.factors.size();
-    const auto [lo, hi] = s.design == Design::kPlackettBurman  ? std::pair<std::size_t, std::size_t>{2, 23}
-                          : s.design == Design::kBoxBehnken    ? std::pair<std::size_t, std::size_t>{3, 5}
-                          : s.design == Design::kFactorial     ? std::pair<std::size_t, std::size_t>{1, 6}
-                                                               : std::pair<std::size_t, std::size_t>{2, 5};
+    const auto [lo, hi] =
+        s.design == Design::kPlackettBurman ? std::pair<std::size_t, std::size_t>{2, 23}
+        : s.design == Design::kBoxBehnken   ? std::pair<std::size_t, std::size_t>{3, 5}
+        : s.design == Design::kFactorial    ? std::pair<std::size_t, std::size_t>{1, 6}
+                                            : std::pair<std::size_t, std::size_t>{2, 5};
     if (k < lo || k > hi)
       throw InputError(doc.where(vary, "vary"),
                        fmt::format("vary: a {} design here takes {} to {} factors, not {}",
@@ -365,9 +366,9 @@ StudyFile load_study(const std::string& path) {
         const std::string t = scalar(doc, it->second, sub, "a number");
         const std::optional<double> v = plain_number(t);
         if (!v)
-          throw InputError(doc.where(it->second, sub),
-                           fmt::format("{}: expected a number in the response's units (got '{}')",
-                                       sub, t));
+          throw InputError(
+              doc.where(it->second, sub),
+              fmt::format("{}: expected a number in the response's units (got '{}')", sub, t));
         s.target = *v;
         s.has_target = true;
       } else {

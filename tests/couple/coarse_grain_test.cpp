@@ -63,10 +63,13 @@ TEST(CoarseGrain, TwiceLargerSpheresKeepTheBulkDensityWithAnEighthOfTheSpheres) 
   // asserted, since it is the bin's size and not the scaling that sets it.
   const double rho_f = f.mass[0] / (4.0 / 3.0 * M_PI * std::pow(f.radius[0], 3));
   const double rho_c = c.mass[0] / (4.0 / 3.0 * M_PI * std::pow(c.radius[0], 3));
-  fmt::print("fine: {} spheres, bulk density {:.1f} kg/m^3, particle density {:.0f}, packing {:.3f}\n",
-             f.n, fine.report.bulk_density, rho_f, fine.report.bulk_density / rho_f);
-  fmt::print("coarse x2: {} spheres, bulk density {:.1f} kg/m^3, particle density {:.0f}, packing {:.3f}\n",
-             c.n, coarse.report.bulk_density, rho_c, coarse.report.bulk_density / rho_c);
+  fmt::print(
+      "fine: {} spheres, bulk density {:.1f} kg/m^3, particle density {:.0f}, packing {:.3f}\n",
+      f.n, fine.report.bulk_density, rho_f, fine.report.bulk_density / rho_f);
+  fmt::print(
+      "coarse x2: {} spheres, bulk density {:.1f} kg/m^3, particle density {:.0f}, packing "
+      "{:.3f}\n",
+      c.n, coarse.report.bulk_density, rho_c, coarse.report.bulk_density / rho_c);
   // An eighth of the spheres, give or take the lattice's fit to the walls (the coarse
   // lattice loses a larger share at the walls).
   const double ratio = static_cast<double>(c.n) / static_cast<double>(f.n);

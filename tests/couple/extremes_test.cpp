@@ -144,7 +144,8 @@ TEST(Extremes, SoftSoilHitAtTenMetresPerSecond) {
 // message told the user to reduce dt, which does not help). SPEC's G settles.
 TEST(Extremes, SoilTooSoftToCarryItsWeightIsRefusedForThatReason) {
   TempDir dir;
-  const std::string path = dir.write("soft.yaml", fmt::format(R"(tilth: 1
+  const std::string path =
+      dir.write("soft.yaml", fmt::format(R"(tilth: 1
 time: {{end: 0.01 s}}
 bed:
   dt: 2.5e-4 s
@@ -152,7 +153,7 @@ bed:
   fill: {{material: soil, radius: 10 mm, height: 0.26 m, settle: {{max_time: 0.6 s}}}}
   max_overlap: 0.5
 )",
-                                                             fmt::arg("m1", testing::kM1SoilAndSteel)));
+                                         fmt::arg("m1", testing::kM1SoilAndSteel)));
   auto scene = [&](const std::string& g) {
     return testing::compile_scene(path, {{"bed.materials.soil.shear_modulus", g}});
   };

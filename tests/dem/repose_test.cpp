@@ -84,8 +84,8 @@ double heap_angle(RollingModel rolling, double r = 0.005, double w = 0.061,
   }
   // The rest bound per sphere scales with its mass (r^3).
   const double rest = 1e-9 * scale * scale * scale;
-  const SettleResult res = settle(model, s, rest, static_cast<std::uint64_t>(std::lround(20000 / scale)),
-                                  250);
+  const SettleResult res =
+      settle(model, s, rest, static_cast<std::uint64_t>(std::lround(20000 / scale)), 250);
   omp_set_num_threads(threads);
   double spin = 0.0;  // J, rotational part of the kinetic energy left
   for (std::size_t i = 0; i < s.n; ++i)

@@ -80,15 +80,15 @@ TEST(Doe, CentralCompositeAndBoxBehnkenHaveTheirRuns) {
 }
 
 // Montgomery Example 6.2: filtration rate (gal/h) of a 2^4 factorial in standard order.
-const Eigen::VectorXd kFiltration = (Eigen::VectorXd(16) << 45, 71, 48, 65, 68, 60, 80, 65, 43,
-                                     100, 45, 104, 75, 86, 70, 96)
-                                        .finished();
+const Eigen::VectorXd kFiltration =
+    (Eigen::VectorXd(16) << 45, 71, 48, 65, 68, 60, 80, 65, 43, 100, 45, 104, 75, 86, 70, 96)
+        .finished();
 
 TEST(Doe, FactorialEffectsAreMontgomerysExample6_2) {
   const Eigen::MatrixXd x = two_level_factorial(4);
   // The saturated model: 16 runs, 16 terms, no residual freedom; the effects as table 6.11.
-  const std::vector<std::string> all = {"A",  "B",   "C",   "D",   "AB",  "AC",  "AD",  "BC",
-                                        "BD", "CD",  "ABC", "ABD", "ACD", "BCD", "ABCD"};
+  const std::vector<std::string> all = {"A",  "B",  "C",   "D",   "AB",  "AC",  "AD",  "BC",
+                                        "BD", "CD", "ABC", "ABD", "ACD", "BCD", "ABCD"};
   const ModelFit fit = fit_model(x, kFiltration, terms_from_names(4, all));
   EXPECT_EQ(fit.df_residual, 0);
   EXPECT_TRUE(std::isnan(fit.tests[1].p));
@@ -100,8 +100,8 @@ TEST(Doe, FactorialEffectsAreMontgomerysExample6_2) {
 }
 
 TEST(Doe, ReducedFactorialAnovaIsMontgomerysTable6_13) {
-  const ModelFit fit =
-      fit_model(two_level_factorial(4), kFiltration, terms_from_names(4, {"A", "C", "D", "AC", "AD"}));
+  const ModelFit fit = fit_model(two_level_factorial(4), kFiltration,
+                                 terms_from_names(4, {"A", "C", "D", "AC", "AD"}));
   EXPECT_EQ(fit.df_model, 5);
   EXPECT_EQ(fit.df_residual, 10);
   // Sums of squares and F as published (to their two decimals).

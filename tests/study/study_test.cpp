@@ -108,8 +108,7 @@ TEST(StudyFile, BadStudiesAreLocatedErrors) {
       {"three_levels",
        head + "design: factorial\nvary: {time.end: [0.04 s, 0.05 s, 0.06 s]}\n" + resp,
        "three_levels.yaml:4:18: error: vary.time.end: a factorial design takes two levels"},
-      {"level_units_differ",
-       head + "design: factorial\nvary: {time.end: [40 ms, 0.05 s]}\n" + resp,
+      {"level_units_differ", head + "design: factorial\nvary: {time.end: [40 ms, 0.05 s]}\n" + resp,
        "level_units_differ.yaml:4:26: error: vary.time.end: the high level's unit 's' is not "
        "the low level's 'ms'"},
       {"level_not_a_number", head + "design: factorial\nvary: {time.end: [short, long]}\n" + resp,
@@ -118,13 +117,17 @@ TEST(StudyFile, BadStudiesAreLocatedErrors) {
       {"levels_reversed", head + "design: factorial\nvary: {time.end: [0.05 s, 0.04 s]}\n" + resp,
        "levels_reversed.yaml:4:27: error: vary.time.end: the high level must be above"},
       {"coded_reference",
-       head + "design: factorial\nvary: {time.end: [0.04 s, 0.05 s]}\nreference: {time.end: "
-              "0.04 s}\n" + resp,
+       head +
+           "design: factorial\nvary: {time.end: [0.04 s, 0.05 s]}\nreference: {time.end: "
+           "0.04 s}\n" +
+           resp,
        "coded_reference.yaml:5:12: error: reference: a designed experiment's reference is its "
        "first centre run"},
       {"box_behnken_two_factors",
-       head + "design: box_behnken\nvary: {time.end: [0.04 s, 0.05 s], bed.max_overlap: [0.3, "
-              "0.5]}\n" + resp,
+       head +
+           "design: box_behnken\nvary: {time.end: [0.04 s, 0.05 s], bed.max_overlap: [0.3, "
+           "0.5]}\n" +
+           resp,
        "box_behnken_two_factors.yaml:4:7: error: vary: a box_behnken design here takes 3 to 5 "
        "factors, not 2"},
       {"design_setting_elsewhere",

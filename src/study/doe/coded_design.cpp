@@ -23,11 +23,11 @@ namespace {
 
 // Plackett and Burman's (1946) first rows (as tabulated in Montgomery, table 8.23).
 constexpr std::array<std::string_view, 5> kFirstRows = {
-    "+++-+--",                   // N = 8
-    "++-+++---+-",               // N = 12
-    "++++-+-++--+---",           // N = 16
-    "++--++++-+-+----++-",       // N = 20
-    "+++++-+-++--++--+-+----",   // N = 24
+    "+++-+--",                  // N = 8
+    "++-+++---+-",              // N = 12
+    "++++-+-++--+---",          // N = 16
+    "++--++++-+-+----++-",      // N = 20
+    "+++++-+-++--++--+-+----",  // N = 24
 };
 
 }  // namespace
@@ -56,8 +56,7 @@ Eigen::MatrixXd plackett_burman(std::size_t factors) {
 }
 
 double axial_distance(std::size_t k, AxialDistance axial) {
-  return axial == AxialDistance::kFaceCentred ? 1.0
-                                              : std::pow(static_cast<double>(1u << k), 0.25);
+  return axial == AxialDistance::kFaceCentred ? 1.0 : std::pow(static_cast<double>(1u << k), 0.25);
 }
 
 Eigen::MatrixXd central_composite(std::size_t k, std::size_t centre, AxialDistance axial) {

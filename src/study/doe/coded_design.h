@@ -20,8 +20,8 @@ Eigen::MatrixXd plackett_burman(std::size_t factors);
 std::size_t plackett_burman_runs(std::size_t factors);
 
 enum class AxialDistance {
-  kRotatable,     // alpha = (2^k)^(1/4): the prediction variance depends only on the distance
-  kFaceCentred,   // alpha = 1: every run within the low / high levels
+  kRotatable,    // alpha = (2^k)^(1/4): the prediction variance depends only on the distance
+  kFaceCentred,  // alpha = 1: every run within the low / high levels
 };
 
 // Central composite design: the 2^k factorial, 2k axial runs at +-alpha on each axis, then

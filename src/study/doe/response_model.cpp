@@ -2,15 +2,15 @@
 #include "study/doe/response_model.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/students_t.hpp>
-#include <fmt/format.h>
 
 namespace tilth::study::doe {
 
@@ -85,7 +85,8 @@ std::vector<Term> terms_from_names(std::size_t k, const std::vector<std::string>
 
 double ModelFit::predict(const Eigen::VectorXd& x) const {
   double y = 0.0;
-  for (std::size_t j = 0; j < terms.size(); ++j) y += tests[j].coefficient * term_value(terms[j], x);
+  for (std::size_t j = 0; j < terms.size(); ++j)
+    y += tests[j].coefficient * term_value(terms[j], x);
   return y;
 }
 
@@ -94,8 +95,7 @@ ModelFit fit_model(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
   const Eigen::Index n = x.rows(), p = static_cast<Eigen::Index>(terms.size());
   if (y.size() != n) throw std::invalid_argument("one response per run");
   if (n < p)
-    throw std::invalid_argument(
-        fmt::format("{} runs cannot estimate {} model terms", n, p));
+    throw std::invalid_argument(fmt::format("{} runs cannot estimate {} model terms", n, p));
   Eigen::MatrixXd m(n, p);
   for (Eigen::Index r = 0; r < n; ++r)
     for (Eigen::Index j = 0; j < p; ++j)
@@ -118,15 +118,14 @@ ModelFit fit_model(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
   fit.ss_residual = resid.squaredNorm();
   fit.ss_model = fit.ss_total - fit.ss_residual;
   fit.ms_residual = fit.df_residual > 0 ? fit.ss_residual / fit.df_residual : kNaN;
-  fit.f = fit.df_residual > 0 && fit.df_model > 0
-              ? (fit.ss_model / fit.df_model) / fit.ms_residual
-              : kNaN;
+  fit.f = fit.df_residual > 0 && fit.df_model > 0 ? (fit.ss_model / fit.df_model) / fit.ms_residual
+                                                  : kNaN;
   fit.p = fit.df_model > 0 ? f_upper_tail(fit.f, fit.df_model, fit.df_residual) : kNaN;
   fit.r2 = fit.ss_total > 0.0 ? 1.0 - fit.ss_residual / fit.ss_total : kNaN;
-  fit.r2_adjusted = fit.df_residual > 0 && fit.ss_total > 0.0
-                        ? 1.0 - (fit.ss_residual / fit.df_residual) /
-                                    (fit.ss_total / static_cast<double>(n - 1))
-                        : kNaN;
+  fit.r2_adjusted =
+      fit.df_residual > 0 && fit.ss_total > 0.0
+          ? 1.0 - (fit.ss_residual / fit.df_residual) / (fit.ss_total / static_cast<double>(n - 1))
+          : kNaN;
   for (Eigen::Index j = 0; j < p; ++j) {
     TermTest t;
     t.coefficient = b(j);

@@ -20,7 +20,7 @@ enum class ModelOrder {
 
 // One term of a model: the factors it multiplies (e.g. {0}, {0, 2}, {1, 1}).
 struct Term {
-  std::vector<int> factors;  // empty: the intercept
+  std::vector<int> factors;                                              // empty: the intercept
   std::string name(const std::vector<std::string>& factor_names) const;  // "A", "A*C", "B^2"
 };
 
@@ -34,8 +34,8 @@ struct TermTest {
   double coefficient = 0.0;
   double effect = 0.0;  // 2 x coefficient: the change from the low to the high level
   double std_error = 0.0, t = 0.0, p = 0.0;  // t and p: NaN without residual freedom
-  double sum_of_squares = 0.0;                // partial (adjusted) SS, 1 degree of freedom
-  double f = 0.0;                             // F = t^2; NaN without residual freedom
+  double sum_of_squares = 0.0;               // partial (adjusted) SS, 1 degree of freedom
+  double f = 0.0;                            // F = t^2; NaN without residual freedom
 };
 
 struct LackOfFit {
@@ -51,7 +51,7 @@ struct ModelFit {
   int runs = 0, df_model = 0, df_residual = 0;
   double ss_total = 0.0, ss_model = 0.0, ss_residual = 0.0;  // SS about the mean
   double ms_residual = 0.0;
-  double f = 0.0, p = 0.0;       // the model against the mean; NaN without residual freedom
+  double f = 0.0, p = 0.0;  // the model against the mean; NaN without residual freedom
   double r2 = 0.0, r2_adjusted = 0.0;
   LackOfFit lack_of_fit;
   double predict(const Eigen::VectorXd& coded) const;
@@ -67,8 +67,7 @@ ModelFit fit_model(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
 // `target`. When the model reaches the target (within 1e-9 of its range over the box), many
 // settings do: the one nearest the centre (the least extrapolation), found along 20000 rays
 // from the centre to about 1e-2 of a coded unit (the confirmation run is the real check).
-Eigen::VectorXd setting_for_target(const ModelFit& fit, std::size_t k, double target,
-                                   double bound);
+Eigen::VectorXd setting_for_target(const ModelFit& fit, std::size_t k, double target, double bound);
 
 // The path of steepest ascent of a first-order model towards `target` (Montgomery 11.2):
 // from the centre, `steps` steps along the coefficients' direction (or against them when
