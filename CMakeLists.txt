@@ -44,6 +44,18 @@ if(TILTH_SANITIZE)
   target_link_options(tilth_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# tilth_embed(TARGET SYMBOL FILE): FILE's bytes as tilth::embedded::SYMBOL (a
+# std::string_view) in TARGET, regenerated when FILE changes (cmake/embed_file.cmake).
+function(tilth_embed target symbol file)
+  get_filename_component(input ${file} ABSOLUTE)
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/embedded_${symbol}.cpp)
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${output} -DSYMBOL=${symbol}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake
+    DEPENDS ${input} ${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake VERBATIM)
+  target_sources(${target} PRIVATE ${output})
+endfunction()
+
 set(TILTH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
 

@@ -22,6 +22,7 @@
 #include "dem/bed/bed.h"
 #include "dem/bonds/bond_timestep.h"
 #include "dem/step.h"
+#include "report/run_report.h"
 #include "model/model.h"
 #include "scene/spec.h"
 
@@ -342,6 +343,20 @@ int prepare_command(const RunOptions& opt) {
   return kExitOk;
 }
 
+namespace {
+
+// output.report: a report that cannot be written is said, not a failed run (the results
+// are all there).
+void write_report_of(const std::string& out) {
+  try {
+    report::write_run_report(out);
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("tilth: warning: report.html not written: {}\n", e.what());
+  }
+}
+
+}  // namespace
+
 int run_command(const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   model::Model m = load(opt);
@@ -384,15 +399,20 @@ int run_command(const RunOptions& opt) {
     // DESIGN: a numerical failure leaves a last snapshot for inspection (tilth render).
     if (std::string snap = sim.write_snapshot("failure"); !snap.empty())
       std::cerr << fmt::format("tilth: the bed at the failure is in {}\n", snap);
+    if (m.scene.output.report) write_report_of(out.string());
     std::cerr << fmt::format("tilth: outputs so far are in {}/\n", out.string());
     throw;
   }
   progress.finish();
   summary.set_run(sim, seconds_since(t0));
   summary.write("complete");
+  if (m.scene.output.report) write_report_of(out.string());
   for (const std::string& w : summary.warnings()) std::cerr << "tilth: warning: " << w << "\n";
   std::string frames =
       sim.frames_written() ? fmt::format(", frames/ with {} images", sim.frames_written()) : "";
+  if (sim.paraview_written())
+    frames += fmt::format(", paraview/ with {} entries", sim.paraview_written());
+  if (m.scene.output.report) frames += ", report.html";
   fmt::print(
       "tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json{})\n",
       kVersion, m.scene.name, sim.time(), sim.steps(), out.string(), frames);

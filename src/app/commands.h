@@ -35,7 +35,20 @@ struct StudyOptions {
   bool plan = false;  // check the study and list its runs; run nothing
 };
 
+// tilth export BED.tbed|OUT [-o PATH]
+struct ExportOptions {
+  std::string input;   // a bed file, or a run's output folder (its snapshots/)
+  std::string output;  // empty: BED.vtp, or OUT/paraview_snapshots/
+};
+
+// tilth report OUT: OUT/report.html from a run's or a study's outputs
+struct ReportOptions {
+  std::string folder;
+};
+
 int run_command(const RunOptions& options);
+int export_command(const ExportOptions& options);
+int report_command(const ReportOptions& options);
 int study_command(const StudyOptions& options);
 int render_command(const RenderOptions& options);
 int check_command(const RunOptions& options);

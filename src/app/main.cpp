@@ -80,6 +80,17 @@ int main(int argc, char** argv) {
   CLI::App* check =
       cli.add_subcommand("check", "validate a scene and print what the run will hold and cost");
   add_scene_options(check);
+  app::ExportOptions eopt;
+  CLI::App* export_cmd = cli.add_subcommand(
+      "export", "write a bed file, or a run's bed snapshots, as ParaView files");
+  export_cmd->add_option("INPUT", eopt.input, "bed file (.tbed), or a run's output folder")
+      ->required();
+  export_cmd->add_option("-o,--output", eopt.output,
+                         "file (.vtp) or folder to write (default BED.vtp, OUT/paraview_snapshots)");
+  app::ReportOptions repopt;
+  CLI::App* report = cli.add_subcommand(
+      "report", "write OUT/report.html for a run's or a study's output folder");
+  report->add_option("OUT", repopt.folder, "output folder of tilth run or tilth study")->required();
   app::StudyOptions sopt;
   CLI::App* study = cli.add_subcommand(
       "study", "run a study (settings varied over runs of a scene) and report its trade-offs");
@@ -103,6 +114,8 @@ int main(int argc, char** argv) {
     if (prepare->parsed()) return app::prepare_command(opt);
     if (render->parsed()) return app::render_command(ropt);
     if (study->parsed()) return app::study_command(sopt);
+    if (export_cmd->parsed()) return app::export_command(eopt);
+    if (report->parsed()) return app::report_command(repopt);
     return app::check_command(opt);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';

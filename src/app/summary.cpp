@@ -67,6 +67,21 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
   json_["run"]["steps"] = sim.steps();
   json_["run"]["simulated_s"] = sim.time();
   json_["run"]["wall_s"] = wall_seconds;
+  // Where the stepping loop's wall time went; `other` is its rest (bed preparation and set-up
+  // are before it: bed.wall_s).
+  const couple::WallByPart& wall = sim.wall_by_part();
+  post::Json parts = post::Json::object();
+  const std::pair<const char*, double> part_list[] = {
+      {"bed", wall.bed},  {"machine", wall.machine},   {"sources", wall.sources},
+      {"log", wall.log},  {"frames", wall.frames},     {"paraview", wall.paraview},
+      {"snapshots", wall.snapshots}};
+  double counted = 0.0;
+  for (const auto& [name, s] : part_list) {
+    parts[name] = s;
+    counted += s;
+  }
+  parts["other"] = std::max(0.0, wall_seconds - counted);
+  json_["run"]["wall_by_part_s"] = parts;
   post::Json signals = post::Json::object();
   for (std::size_t i = 1; i < sim.columns().size(); ++i) {
     const couple::SignalStats& s = sim.stats()[i];
@@ -179,6 +194,25 @@ void Summary::set_bed(const couple::BedReport& r) {
   b["density_cubes"] = static_cast<long>(r.cubes);
   b["removed_while_preparing"] = static_cast<long>(r.removed_while_preparing);
   b["memory_bytes"] = static_cast<long>(r.bytes);
+  post::Json cubes = post::Json::array();
+  for (double v : r.bulk_density_cubes) cubes.push_back(v);
+  b["bulk_density_cubes_kg_m3"] = cubes;
+  if (!r.settle_t.empty()) {
+    post::Json t = post::Json::array(), ke = post::Json::array();
+    for (std::size_t k = 0; k < r.settle_t.size(); ++k) {
+      t.push_back(r.settle_t[k]);
+      ke.push_back(r.settle_ke[k]);
+    }
+    b["settle_curve"]["t_s"] = t;
+    b["settle_curve"]["kinetic_energy_per_particle_J"] = ke;
+  }
+  // By index, as the particle files (snapshots, ParaView) number them.
+  post::Json names = post::Json::array();
+  for (const auto& m : model_.bed->dem->materials()) names.push_back(m.name);
+  b["material_names"] = names;
+  post::Json templates = post::Json::array();
+  for (const auto& t : model_.bed->dem->templates()) templates.push_back(t.name);
+  if (!model_.bed->dem->templates().empty()) b["clump_templates"] = templates;
   if (r.clumps > 0) {
     b["clumps"] = static_cast<long>(r.clumps);
     b["clump_mass_kg"] = r.clump_mass;

@@ -58,6 +58,7 @@ void measure(const model::BedModel& bed, const dem::State& s, BedReport& r) {
   r.bulk_density = d.mean;
   r.bulk_density_min = d.min;
   r.bulk_density_max = d.max;
+  r.bulk_density_cubes = d.values;
   r.clumps = s.clumps.size();
   r.clump_mass = 0.0;
   for (double m : s.clumps.mass) r.clump_mass += m;
@@ -111,8 +112,20 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
   dem::fill_lattice(*state, lf);
   if (progress) progress(fmt::format("bed: {} spheres on a lattice; settling", state->n));
   const auto max_steps = static_cast<std::uint64_t>(std::ceil(f.settle_time / model.dt()));
-  dem::SettleResult sr = dem::settle(model, *state, f.settle_energy, max_steps);
-  r.settle_time = static_cast<double>(sr.steps) * model.dt();
+  // Each settling adds its steps to the simulated time and its checks to the curve.
+  auto settle = [&]() {
+    constexpr std::uint64_t kCheckEvery = 100;
+    std::vector<double> ke;
+    dem::SettleResult res = dem::settle(model, *state, f.settle_energy, max_steps, kCheckEvery, &ke);
+    for (std::size_t k = 0; k < ke.size(); ++k) {
+      const auto steps = std::min<std::uint64_t>((k + 1) * kCheckEvery, res.steps);
+      r.settle_t.push_back(r.settle_time + static_cast<double>(steps) * model.dt());
+      r.settle_ke.push_back(ke[k]);
+    }
+    r.settle_time += static_cast<double>(res.steps) * model.dt();
+    return res;
+  };
+  dem::SettleResult sr = settle();
   if (f.bulk_density) {
     // SPEC M1: the bulk density is reached by adjusting the particle density, checked in
     // cubes; the bed then settles again under its new weight.
@@ -128,8 +141,7 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
     if (progress)
       progress(fmt::format("bed: bulk density {:.1f} kg/m^3, particle density set to {:.1f} kg/m^3",
                            first.bulk_density, rho));
-    dem::SettleResult again = dem::settle(model, *state, f.settle_energy, max_steps);
-    r.settle_time += static_cast<double>(again.steps) * model.dt();
+    dem::SettleResult again = settle();
     sr.settled = again.settled;
     sr.kinetic_energy = again.kinetic_energy;
   }
@@ -151,8 +163,7 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
     if (progress)
       progress(fmt::format("bed: {} clumps strewn on {:.4g} m^2; settling", state->clumps.size(),
                            r.clump_area));
-    dem::SettleResult again = dem::settle(model, *state, f.settle_energy, max_steps);
-    r.settle_time += static_cast<double>(again.steps) * model.dt();
+    dem::SettleResult again = settle();
     sr.settled = again.settled;
     sr.kinetic_energy = again.kinetic_energy;
     for (std::size_t k = 0; k < bed.strews.size(); ++k)

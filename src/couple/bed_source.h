@@ -30,6 +30,10 @@ struct BedReport {
   std::size_t clumps = 0;                     // clumps in the bed (bed.strew)
   double clump_mass = 0.0;                    // kg, their mass
   double clump_area = 0.0;                    // m^2, the area they were strewn on (prepared)
+  std::vector<double> bulk_density_cubes;     // kg/m^3, each measuring cube (x fastest)
+  // Settling of a bed prepared in this run: simulated time (s) and kinetic energy per
+  // particle (J) at each check; empty for a loaded bed.
+  std::vector<double> settle_t, settle_ke;
 };
 
 // The bed's surface: the 99th percentile of the tops (z + r) of the free spheres (clump

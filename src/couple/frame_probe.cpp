@@ -7,14 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "dem/id_map.h"
 
 namespace tilth::couple {
 
 namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
-// Depth layers of SPEC M2: 0-50, 50-100, 100-150 mm below the surface, then deeper.
-constexpr double kLayer = 0.05;  // m
 }  // namespace
 
 FrameProbe::FrameProbe(const model::Model& model, const scene::FramesSpec& spec, std::string folder)
@@ -43,15 +40,11 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
     s.label = "speed [m/s]";
   } else if (color == "bond") {
     // Intact bonds per particle: a broken straw shows its cut as a band of fewer bonds.
-    std::fill(scalar_.begin(), scalar_.end(), 0.0);
+    const std::vector<std::int32_t> count = bond_counts(bed, bonds);
     double most = 1.0;
-    if (bonds) {
-      dem::IdIndexMap index;
-      index.refresh(bed);
-      for (std::size_t k = 0; k < bonds->size(); ++k)
-        for (std::uint32_t id : {bonds->id_a[k], bonds->id_b[k]})
-          if (index[id] != dem::kNone) scalar_[index[id]] += 1.0;
-      for (double c : scalar_) most = std::max(most, c);
+    for (std::size_t i = 0; i < n; ++i) {
+      scalar_[i] = count[i];
+      most = std::max(most, scalar_[i]);
     }
     s.map = render::ColourMap::viridis;
     s.scalar_min = 0.0;
@@ -67,36 +60,21 @@ render::SphereSet ParticleColouring::set(const dem::State& bed, const std::strin
     s.label = "liquid content [-]";
   } else if (color == "layer") {
     // The layer each particle started in: heights remembered by id at the first frame.
-    if (start_z_.empty() && n > 0) {
-      start_z_.assign(bed.next_id, 0.0);
-      start_surface_ = *std::max_element(bed.z.begin(), bed.z.begin() + static_cast<long>(n));
-      for (std::size_t i = 0; i < n; ++i) start_z_[bed.id[i]] = bed.z[i];
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      double z0 = bed.id[i] < start_z_.size() ? start_z_[bed.id[i]] : start_surface_;
-      scalar_[i] = std::min(3.0, std::floor((start_surface_ - z0) / kLayer));
-    }
+    layers_.remember(bed);
+    for (std::size_t i = 0; i < n; ++i) scalar_[i] = layers_.layer(bed, i);
     s.map = render::ColourMap::categorical;
     s.scalar_min = 0.0;
-    s.scalar_max = 3.0;
+    s.scalar_max = StartLayers::kDeepest;
     s.label = "start layer";
     s.category_names = {"0-50 mm", "50-100 mm", "100-150 mm", "deeper"};
   } else if (color == "kind" && !bed.body.empty()) {
-    // Free spheres by material, clump members by template after them (straw and soil
-    // differ even when one material makes both).
-    std::vector<std::uint32_t> templ_of(bed.clumps.next_id, 0);
-    std::uint32_t templates = 0;
-    for (std::size_t c = 0; c < bed.clumps.size(); ++c) {
-      templ_of[bed.clumps.id[c]] = bed.clumps.templ[c];
-      templates = std::max(templates, static_cast<std::uint32_t>(bed.clumps.templ[c]) + 1u);
-    }
-    const auto nm = static_cast<double>(material_names.size());
-    for (std::size_t i = 0; i < n; ++i)
-      scalar_[i] = bed.is_member(i) ? nm + templ_of[bed.body[i]] : bed.material[i];
+    const std::vector<std::int32_t> kind = particle_kinds(bed, material_names.size());
+    for (std::size_t i = 0; i < n; ++i) scalar_[i] = kind[i];
     s.map = render::ColourMap::categorical;
     s.label = "kind";
     s.category_names = material_names;
-    for (std::uint32_t k = 0; k < templates; ++k)
+    const std::size_t templates = clump_template_count(bed);
+    for (std::size_t k = 0; k < templates; ++k)
       s.category_names.push_back(k < template_names.size()
                                      ? fmt::format("{} clumps", template_names[k])
                                      : fmt::format("clump template {}", k));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dem/bonds/bonds.h"
+#include "couple/particle_fields.h"
 #include "dem/state.h"
 #include "mbd/multibody.h"
 #include "model/model.h"
@@ -15,7 +16,7 @@
 namespace tilth::couple {
 
 // Colours for a bed's particles by material, speed or the depth layer they started in
-// (SPEC M2: 0-50, 50-100, 100-150 mm). Keeps the value buffer and the start heights.
+// (couple/particle_fields.h). Keeps the value buffer and the start heights.
 class ParticleColouring {
  public:
   // The returned set refers to `bed` and to this object's buffer: both must outlive it.
@@ -29,8 +30,7 @@ class ParticleColouring {
 
  private:
   std::vector<double> scalar_;
-  std::vector<double> start_z_;  // m, by particle id: height when first coloured
-  double start_surface_ = 0.0;   // m
+  StartLayers layers_;  // heights when first coloured
 };
 
 class FrameProbe {

@@ -1,6 +1,7 @@
 #include "couple/simulation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -16,6 +17,25 @@
 #include "dem/step.h"
 
 namespace tilth::couple {
+
+namespace {
+
+// Adds the wall time of its scope to `total` (s).
+class Timed {
+ public:
+  explicit Timed(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Timed() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  Timed(const Timed&) = delete;
+  Timed& operator=(const Timed&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
 
 void SignalStats::add(double v, double t) {
   if (count == 0 || v > max) {
@@ -88,6 +108,10 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
     const scene::FramesSpec& fs = *model.scene.output.frames;
     frames_ = std::make_unique<FrameProbe>(model, fs, out_dir + "/frames");
     frame_every_steps_ = std::max(1L, std::lround(fs.every / base));
+  }
+  if (!out_dir.empty() && model.scene.output.paraview_every > 0.0) {
+    paraview_ = std::make_unique<ParaviewProbe>(model, out_dir + "/paraview");
+    paraview_every_steps_ = std::max(1L, std::lround(model.scene.output.paraview_every / base));
   }
 }
 
@@ -173,16 +197,24 @@ void Simulation::log_row() {
 
 void Simulation::probes() {
   if (steps_ >= next_log_step_) {
+    Timed t(wall_.log);
     log_row();
     next_log_step_ += log_every_steps_;
   }
   if (snapshot_every_steps_ > 0 && steps_ >= next_snapshot_step_) {
+    Timed t(wall_.snapshots);
     write_snapshot(fmt::format("{:06d}", steps_ / snapshot_every_steps_));
     next_snapshot_step_ += snapshot_every_steps_;
   }
   if (frames_ && steps_ >= next_frame_step_) {
+    Timed t(wall_.frames);
     frames_->write(mbd_.get(), bed_.get(), time(), steps_ / frame_every_steps_, bonds_.get());
     next_frame_step_ += frame_every_steps_;
+  }
+  if (paraview_ && steps_ >= next_paraview_step_) {
+    Timed t(wall_.paraview);
+    paraview_->write(mbd_.get(), bed_.get(), time(), steps_ / paraview_every_steps_, bonds_.get());
+    next_paraview_step_ += paraview_every_steps_;
   }
 }
 
@@ -227,22 +259,35 @@ void Simulation::dem_step(dem::MeshWalls* meshes) {
 
 void Simulation::step() {
   if (!bed_) {
+    Timed t(wall_.machine);
     mbd_->step();
   } else if (!mbd_) {
-    if (sources_) sources_->emit(*bed_, nullptr, model_.bed->dem->dt());
+    if (sources_) {
+      Timed t(wall_.sources);
+      sources_->emit(*bed_, nullptr, model_.bed->dem->dt());
+    }
+    Timed t(wall_.bed);
     dem_step(nullptr);
   } else {
     // Coupled: k DEM steps with the walls following the links, then one Bullet step
     // under the averaged wrench (LinkWalls).
     const long j = steps_ % coupling_;
     const double dt = model_.bed->dem->dt();
-    if (sources_) sources_->emit(*bed_, mbd_.get(), dt, walls_.get());
+    if (sources_) {
+      Timed t(wall_.sources);
+      sources_->emit(*bed_, mbd_.get(), dt, walls_.get());
+    }
     if (walls_) {
+      Timed t(wall_.machine);
       if (j == 0) walls_->begin_interval(*mbd_);
       // dem::step computes forces at the end of its step: walls go where they will be then.
       walls_->place(static_cast<double>(j + 1) * dt);
     }
-    dem_step(walls_ ? &walls_->walls() : nullptr);
+    {
+      Timed t(wall_.bed);
+      dem_step(walls_ ? &walls_->walls() : nullptr);
+    }
+    Timed t(wall_.machine);
     if (walls_) walls_->accumulate();
     if (j == coupling_ - 1) {
       if (walls_) walls_->apply(*mbd_);

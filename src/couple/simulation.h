@@ -10,6 +10,7 @@
 
 #include "couple/frame_probe.h"
 #include "couple/link_walls.h"
+#include "couple/paraview_probe.h"
 #include "couple/sources.h"
 #include "couple/wall_clearance.h"
 #include "dem/bonds/bonds.h"
@@ -29,6 +30,17 @@ struct SignalStats {
   void add(double v, double t = 0.0);
   double mean() const { return count ? sum / static_cast<double>(count) : 0.0; }
   double rms() const;
+};
+
+// Wall time of a run by part (s), for summary.json's run.wall_by_part_s and the report.
+struct WallByPart {
+  double bed = 0.0;       // DEM steps (contacts, bonds, liquid, the walls' forces)
+  double machine = 0.0;   // Bullet steps and placing the link walls
+  double sources = 0.0;   // streams and nozzles
+  double log = 0.0;       // log rows and statistics
+  double frames = 0.0;    // still images
+  double paraview = 0.0;  // ParaView files
+  double snapshots = 0.0; // bed files
 };
 
 class Simulation {
@@ -63,6 +75,8 @@ class Simulation {
   // a bed or contact links.
   const WallClearance* wall_clearance() const { return clearance_.get(); }
   int frames_written() const { return frames_ ? frames_->written() : 0; }
+  int paraview_written() const { return paraview_ ? paraview_->written() : 0; }
+  const WallByPart& wall_by_part() const { return wall_; }
   // Saves the bed as DIR/snapshots/NAME.tbed (readable by tilth render); "" when no bed or
   // no output folder. Used for the scene's snapshots and for a last look after a failure.
   std::string write_snapshot(const std::string& name) const;
@@ -102,6 +116,10 @@ class Simulation {
   long snapshot_every_steps_ = 0;
   long next_frame_step_ = 0;
   long frame_every_steps_ = 0;
+  WallByPart wall_;
+  std::unique_ptr<ParaviewProbe> paraview_;
+  long next_paraview_step_ = 0;
+  long paraview_every_steps_ = 0;
 };
 
 }  // namespace tilth::couple

@@ -228,6 +228,11 @@ SceneSpec parse_scene(const Document& doc) {
     s.output.snapshot_every = snaps->quantity("every", dim::kTime, Range::positive());
     snaps->finish();
   }
+  if (auto pv = out.optional_map("paraview")) {
+    s.output.paraview_every = pv->quantity("every", dim::kTime, Range::positive());
+    pv->finish();
+  }
+  s.output.report = out.boolean_or("report", false);
   out.finish();
   root.finish();
   if (s.machine && !s.bed && s.output.log_every < s.time.mbd_dt)

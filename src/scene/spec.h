@@ -165,6 +165,10 @@ struct OutputSpec {
   std::optional<std::vector<std::pair<std::string, SourceLocation>>> steady_signals;
   int steady_batches = 10;  // batches per half of the window (post/steady.h)
   std::optional<FramesSpec> frames;
+  // s; > 0: DIR/paraview/ holds the bed and the machine's meshes as a ParaView time series
+  // at this interval (couple/paraview_probe.h).
+  double paraview_every = 0.0;
+  bool report = false;  // DIR/report.html at the end of the run (report/run_report.h)
 };
 
 struct SceneSpec {

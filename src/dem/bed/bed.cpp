@@ -129,13 +129,14 @@ std::size_t fill_lattice(State& s, const LatticeFill& f) {
 }
 
 SettleResult settle(const Model& model, State& s, double ke_per_particle, std::uint64_t max_steps,
-                    std::uint64_t check_every) {
+                    std::uint64_t check_every, std::vector<double>* ke_history) {
   SettleResult r;
   while (r.steps < max_steps) {
     const std::uint64_t k = std::min(check_every, max_steps - r.steps);
     advance(model, s, k);
     r.steps += k;
     r.kinetic_energy = s.kinetic_energy();
+    if (ke_history) ke_history->push_back(s.n ? r.kinetic_energy / static_cast<double>(s.n) : 0.0);
     if (s.n > 0 && r.kinetic_energy < ke_per_particle * static_cast<double>(s.n)) {
       r.settled = true;
       break;

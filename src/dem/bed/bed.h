@@ -37,8 +37,10 @@ struct SettleResult {
 
 // Steps until the kinetic energy per particle is below ke_per_particle (J), checked every
 // `check_every` steps, or max_steps.
+// `ke_history`, when given, gets the kinetic energy per particle (J) at every check.
 SettleResult settle(const Model& model, State& state, double ke_per_particle,
-                    std::uint64_t max_steps, std::uint64_t check_every = 100);
+                    std::uint64_t max_steps, std::uint64_t check_every = 100,
+                    std::vector<double>* ke_history = nullptr);
 
 // Bulk density in cubes of edge `cube` tiling `region` from its low corner (whole cubes
 // only): mass of the spheres whose centre is inside a cube over the cube volume (kg/m^3).

@@ -1,0 +1,165 @@
+// The ParaView series (output.paraview) read back by ParaView's own readers (pvpython):
+// point counts, arrays, positions, fields and link poses equal what tilth held, the times
+// are the collection's, and the state file tilth.pvsm loads and shows the data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "couple/bed_source.h"
+#include "couple/simulation.h"
+#include "support/scene_fixture.h"
+
+namespace tilth {
+namespace {
+
+using testing::TempDir;
+
+// JSON of exact doubles (17 digits) and integers, for the comparison in Python.
+std::string list(const std::vector<double>& v) { return fmt::format("[{:.17g}]", fmt::join(v, ",")); }
+std::string list(const std::vector<long>& v) { return fmt::format("[{}]", fmt::join(v, ",")); }
+std::string strings(const std::vector<std::string>& v) {
+  std::vector<std::string> q;
+  for (const std::string& s : v) q.push_back("\"" + s + "\"");
+  return fmt::format("[{}]", fmt::join(q, ","));
+}
+
+// Runs the reader script on DIR/paraview with the truth; returns its exit status.
+int read_back(const TempDir& dir, const std::string& truth) {
+  const std::string truth_path = dir.write("truth.json", truth);
+  const std::string cmd = fmt::format("{} {}/tests/post/read_paraview_series.py {}/out/paraview {}",
+                                      TILTH_PVPYTHON, testing::source_dir(), dir.path().string(),
+                                      truth_path);
+  return std::system(cmd.c_str());
+}
+
+// The machine's links in world coordinates, as tilth poses them at the end of the run.
+struct MachineTruth {
+  std::vector<double> xyz;
+  std::vector<long> link_of_triangle;
+  std::vector<std::string> names;
+};
+
+MachineTruth machine_truth(const model::Model& m, const mbd::Multibody& mb) {
+  MachineTruth t;
+  for (std::size_t l = 0; l < m.machine.links.size(); ++l) {
+    t.names.push_back(m.machine.links[l].name);
+    const auto& link = m.machine.links[l];
+    for (const model::Geometry& g : link.visual.empty() ? link.collision : link.visual) {
+      if (g.kind != model::Geometry::Kind::kMesh) continue;
+      const Iso3 to_world = mb.link_state(static_cast<int>(l)).pose * g.origin;
+      for (const Vec3& v : g.mesh->vertices) {
+        const Vec3 w = to_world * v;
+        t.xyz.insert(t.xyz.end(), {w.x(), w.y(), w.z()});
+      }
+      t.link_of_triangle.insert(t.link_of_triangle.end(), g.mesh->triangles.size(),
+                                static_cast<long>(l));
+    }
+  }
+  return t;
+}
+
+TEST(Paraview, MachineSeriesHoldsEveryLinkAtItsPoseAndTheStateShowsIt) {
+  TempDir dir;
+  model::Model m = testing::compile_scene(testing::source_dir() + "/scenes/m1_fourbar.yaml",
+                                          {{"time.end", "0.1 s"},
+                                           {"output.paraview.every", "0.05 s"}});
+  std::filesystem::create_directories(dir.path() / "out");
+  couple::Simulation sim(m, (dir.path() / "out").string());
+  sim.advance(0.1);
+  EXPECT_EQ(sim.paraview_written(), 3);
+  const MachineTruth t = machine_truth(m, sim.machine());
+  ASSERT_GT(t.xyz.size(), 300u);
+  const std::string truth = fmt::format(
+      R"({{"machine": {{"times": [0, 0.05, 0.1], "last_file": "machine_000002.vtp", "points": {},
+  "triangles": {}, "xyz": {}, "link_of_triangle": {}, "field_strings": {{"link_names": {}}}}},
+ "particles": {{"times": [0], "last_file": "particles_empty.vtp", "points": 0,
+  "point_arrays": ["id", "radius", "velocity", "material", "start_layer"]}}}})",
+      t.xyz.size() / 3, t.link_of_triangle.size(), list(t.xyz), list(t.link_of_triangle),
+      strings(t.names));
+  EXPECT_EQ(read_back(dir, truth), 0);
+
+  // The state file opens in ParaView (headless) and its picture shows the machine.
+  const std::string cmd = fmt::format(
+      "xvfb-run -a {} {}/tests/post/view_paraview_state.py {}/out/paraview/tilth.pvsm {}/shot.png "
+      "{}",
+      TILTH_PVPYTHON, testing::source_dir(), dir.path().string(), dir.path().string(),
+      t.xyz.size() / 3);
+  EXPECT_EQ(std::system(cmd.c_str()), 0);
+}
+
+// Soil with straw clumps strewn on it (SPEC M1's materials), in a small bin.
+const char* kStrawBed = R"(tilth: 1
+time: {end: 0.004 s}
+bed:
+  dt: 1.25e-4 s
+  materials:
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    straw: {density: 640 kg/m^3, shear_modulus: 5.0e6 Pa, poisson: 0.33}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    straw-straw: {restitution: 0.22, friction: 0.64, rolling_friction: 0.37}
+    soil-straw: {restitution: 0.31, friction: 0.50, rolling_friction: 0.29}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+    straw-steel: {restitution: 0.24, friction: 0.56, rolling_friction: 0.23}
+  bin: {size: [0.3 m, 0.2 m, 0.2 m], material: steel}
+  fill: {material: soil, radius: 10 mm, height: 0.12 m, settle: {max_time: 0.05 s}}
+  templates:
+    straw: {material: straw, spheres: 5, radius: 10 mm, length: 100 mm}
+  strew:
+    straw: {template: straw, mass_per_area: 1.0 kg/m^2, seed: 3}
+  file: bed.tbed
+output: {paraview: {every: 0.002 s}}
+)";
+
+TEST(Paraview, ParticleSeriesHoldsEveryFieldOfTheBed) {
+  TempDir dir;
+  model::Model m = testing::compile_scene(dir.write("s.yaml", kStrawBed));
+  couple::BedReport report;
+  std::unique_ptr<dem::State> bed = couple::obtain_bed(*m.bed, false, report);
+  ASSERT_GT(bed->clumps.size(), 3u);
+  // The start layer by id, from the heights before the run (SPEC M2: 50 mm layers).
+  std::map<std::uint32_t, long> layer;
+  double top = 0.0;
+  for (std::size_t i = 0; i < bed->n; ++i) top = std::max(top, bed->z[i]);
+  for (std::size_t i = 0; i < bed->n; ++i)
+    layer[bed->id[i]] = std::min(3L, static_cast<long>(std::floor((top - bed->z[i]) / 0.05)));
+  std::filesystem::create_directories(dir.path() / "out");
+  couple::Simulation sim(m, (dir.path() / "out").string(), std::move(bed));
+  sim.advance(0.004);
+  const dem::State& s = sim.bed();
+  std::vector<double> xyz, radius, velocity;
+  std::vector<long> id, material, start_layer, kind, clump_id;
+  for (std::size_t i = 0; i < s.n; ++i) {
+    xyz.insert(xyz.end(), {s.x[i], s.y[i], s.z[i]});
+    velocity.insert(velocity.end(), {s.vx[i], s.vy[i], s.vz[i]});
+    radius.push_back(s.radius[i]);
+    id.push_back(s.id[i]);
+    material.push_back(s.material[i]);
+    start_layer.push_back(layer.at(s.id[i]));
+    clump_id.push_back(s.is_member(i) ? static_cast<long>(s.body[i]) : -1L);
+    // Straw clumps are kind 3 (after the three materials), free soil spheres their material.
+    kind.push_back(s.is_member(i) ? 3L : static_cast<long>(s.material[i]));
+  }
+  const std::string truth = fmt::format(
+      R"({{"particles": {{"times": [0, 0.002, 0.004], "last_file": "particles_000002.vtp",
+  "points": {}, "xyz": {},
+  "point_arrays": ["id", "radius", "velocity", "material", "start_layer", "kind", "clump_id"],
+  "values": {{"id": {}, "radius": {}, "velocity": {}, "material": {}, "start_layer": {},
+             "kind": {}, "clump_id": {}}},
+  "field_strings": {{"material_names": ["soil", "straw", "steel"],
+                     "kind_names": ["soil", "straw", "steel", "straw clumps"]}}}},
+ "machine": {{"times": [0], "last_file": "machine_empty.vtp", "points": 0, "triangles": 0}}}})",
+      s.n, list(xyz), list(id), list(radius), list(velocity), list(material), list(start_layer),
+      list(kind), list(clump_id));
+  EXPECT_EQ(read_back(dir, truth), 0);
+}
+
+}  // namespace
+}  // namespace tilth
