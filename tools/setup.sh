@@ -13,6 +13,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libbenchmark-dev
   gnuplot-nox libboost-dev
+  # The tests read tilth's ParaView files with ParaView itself (pvpython, headless under
+  # Xvfb) and open its reports in headless Chromium.
+  python3-paraview python3-numpy xvfb xauth chromium python3-pil fonts-dejavu-core
 )
 # Extra packages a caller asks for (the benchmark adds liggghts).
 packages+=("$@")

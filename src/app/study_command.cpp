@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "report/run_report.h"
 #include "study/analysis.h"
 #include "study/design.h"
 #include "study/report.h"
@@ -103,6 +104,12 @@ int study_command(const StudyOptions& opt) {
   fmt::print("study {}: {} (table), {} (Markdown)", s.name, files.csv, files.markdown);
   for (const std::string& p : files.plots) fmt::print(", {}", p);
   if (!analysis_file.empty()) fmt::print(", {} (the model)", analysis_file);
+  // The page for the browser; its failure is said, the study's own files are all there.
+  try {
+    fmt::print(", {} (the page)", report::write_study_report(out.string()));
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("\ntilth: warning: report.html not written: {}", e.what());
+  }
   fmt::print("\n");
   if (!files.plot_note.empty()) fmt::print("note: {}\n", files.plot_note);
   const study::RunResult& r = results[ref_index];

@@ -83,15 +83,21 @@
     show(0);
   }
 
-  // What is on the page and where, for tests/report/check_report.py.
-  const layout = [];
-  document.querySelectorAll('.uplot canvas, img.frame, img.figure').forEach((e) => {
-    const r = e.getBoundingClientRect();
-    layout.push({ kind: e.tagName.toLowerCase(), x: r.left + window.scrollX,
-                  y: r.top + window.scrollY, w: r.width, h: r.height,
-                  loaded: e.tagName !== 'IMG' || (e.complete && e.naturalWidth > 0) });
-  });
-  document.getElementById('tilth-layout').textContent = JSON.stringify(layout);
-  document.body.dataset.charts = String(drawn);
-  showErrors();
+  // What is on the page and where, for tests/report/check_report_in_browser.py: once the
+  // images have loaded and uPlot has sized its canvases (in a microtask after creating them;
+  // not requestAnimationFrame, which a headless browser may hold back).
+  const record = () => {
+    const layout = [];
+    document.querySelectorAll('.uplot canvas, img.frame, img.figure').forEach((e) => {
+      const r = e.getBoundingClientRect();
+      layout.push({ kind: e.tagName.toLowerCase(), x: r.left + window.scrollX,
+                    y: r.top + window.scrollY, w: r.width, h: r.height,
+                    loaded: e.tagName !== 'IMG' || (e.complete && e.naturalWidth > 0) });
+    });
+    document.getElementById('tilth-layout').textContent = JSON.stringify(layout);
+    document.body.dataset.charts = String(drawn);
+    showErrors();
+  };
+  const later = () => setTimeout(record, 50);
+  if (document.readyState === 'complete') later(); else window.addEventListener('load', later);
 })();

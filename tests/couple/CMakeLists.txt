@@ -26,4 +26,5 @@ target_link_libraries(coarse_grain_test PRIVATE tilth_couple tilth_test_support)
 find_program(TILTH_PVPYTHON pvpython REQUIRED)
 tilth_add_test(paraview_test paraview_test.cpp)
 target_link_libraries(paraview_test PRIVATE tilth_couple tilth_test_support)
-target_compile_definitions(paraview_test PRIVATE TILTH_PVPYTHON="${TILTH_PVPYTHON}")
+target_compile_definitions(paraview_test PRIVATE TILTH_PVPYTHON="${TILTH_PVPYTHON}"
+  TILTH_PROGRAM="$<TARGET_FILE:tilth>")

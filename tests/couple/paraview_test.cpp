@@ -13,6 +13,7 @@
 
 #include "couple/bed_source.h"
 #include "couple/simulation.h"
+#include "dem/bed/bed.h"
 #include "support/scene_fixture.h"
 
 namespace tilth {
@@ -29,12 +30,13 @@ std::string strings(const std::vector<std::string>& v) {
   return fmt::format("[{}]", fmt::join(q, ","));
 }
 
-// Runs the reader script on DIR/paraview with the truth; returns its exit status.
-int read_back(const TempDir& dir, const std::string& truth) {
+// Runs the reader script on the series in `series` (default DIR/out/paraview) with the
+// truth; returns its exit status.
+int read_back(const TempDir& dir, const std::string& truth, std::string series = "") {
+  if (series.empty()) series = (dir.path() / "out" / "paraview").string();
   const std::string truth_path = dir.write("truth.json", truth);
-  const std::string cmd = fmt::format("{} {}/tests/post/read_paraview_series.py {}/out/paraview {}",
-                                      TILTH_PVPYTHON, testing::source_dir(), dir.path().string(),
-                                      truth_path);
+  const std::string cmd = fmt::format("{} {}/tests/post/read_paraview_series.py {} {}",
+                                      TILTH_PVPYTHON, testing::source_dir(), series, truth_path);
   return std::system(cmd.c_str());
 }
 
@@ -159,6 +161,55 @@ TEST(Paraview, ParticleSeriesHoldsEveryFieldOfTheBed) {
       s.n, list(xyz), list(id), list(radius), list(velocity), list(material), list(start_layer),
       list(kind), list(clump_id));
   EXPECT_EQ(read_back(dir, truth), 0);
+}
+
+// tilth export: a run's bed snapshots as a series (names from its summary.json), and one
+// bed file as one .vtp, equal to the bed files they came from.
+TEST(Paraview, ExportTurnsSnapshotsAndBedFilesIntoParaviewFiles) {
+  TempDir dir;
+  const std::string scene = dir.write("s.yaml", kStrawBed);
+  const std::string out = (dir.path() / "out").string();
+  const std::string run = fmt::format("{} run {} --set output.snapshots.every=0.002s --out {} > {}/log 2>&1",
+                                      TILTH_PROGRAM, scene, out, dir.path().string());
+  ASSERT_EQ(std::system(run.c_str()), 0);
+  const std::string exp = fmt::format("{} export {} >> {}/log 2>&1", TILTH_PROGRAM, out, dir.path().string());
+  ASSERT_EQ(std::system(exp.c_str()), 0);
+  const dem::State last = dem::load_bed(out + "/snapshots/000002.tbed");
+  std::vector<double> xyz;
+  std::vector<long> id;
+  for (std::size_t i = 0; i < last.n; ++i) {
+    xyz.insert(xyz.end(), {last.x[i], last.y[i], last.z[i]});
+    id.push_back(last.id[i]);
+  }
+  const std::string truth = fmt::format(
+      R"({{"particles": {{"times": [0, 0.002, 0.004], "last_file": "particles_000002.vtp",
+  "points": {}, "xyz": {}, "values": {{"id": {}}},
+  "point_arrays": ["id", "radius", "velocity", "material", "start_layer", "kind", "clump_id"],
+  "field_strings": {{"material_names": ["soil", "straw", "steel"],
+                     "kind_names": ["soil", "straw", "steel", "straw clumps"]}}}}}})",
+      last.n, list(xyz), list(id));
+  EXPECT_EQ(read_back(dir, truth, out + "/paraview_snapshots"), 0);
+
+  // One bed file, without a run's names: materials by number.
+  const std::string one = fmt::format("{} export {}/bed.tbed -o {}/one/particles_000000.vtp >> {}/log 2>&1",
+                                      TILTH_PROGRAM, dir.path().string(), dir.path().string(),
+                                      dir.path().string());
+  std::filesystem::create_directories(dir.path() / "one");
+  ASSERT_EQ(std::system(one.c_str()), 0);
+  const dem::State bed = dem::load_bed((dir.path() / "bed.tbed").string());
+  post::PvdCollection pvd((dir.path() / "one" / "particles.pvd").string());
+  pvd.add(0.0, "particles_000000.vtp");
+  const std::string truth_one = fmt::format(
+      R"({{"particles": {{"times": [0], "last_file": "particles_000000.vtp", "points": {},
+  "point_arrays": ["id", "radius", "velocity", "material", "start_layer", "kind", "clump_id"],
+  "field_strings": {{"material_names": ["material 0", "material 1"]}}}}}})",
+      bed.n);
+  EXPECT_EQ(read_back(dir, truth_one, (dir.path() / "one").string()), 0);
+
+  // Neither a bed file nor a run folder with snapshots: said, exit 2.
+  const std::string bad = fmt::format("{} export {} > {}/bad 2>&1", TILTH_PROGRAM,
+                                      dir.path().string(), dir.path().string());
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
 }
 
 }  // namespace

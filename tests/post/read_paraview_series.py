@@ -12,7 +12,7 @@ from paraview.simple import PVDReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-series, truth_path = sys.argv[1], sys.argv[2]
+series, truth_path = sys.argv[1], sys.argv[2]  # the folder of the .pvd files
 truth = json.load(open(truth_path))
 failures = []
 
@@ -28,6 +28,8 @@ def strings(data, name):
 
 
 for part in ('particles', 'machine'):
+    if part not in truth:
+        continue
     want = truth[part]
     reader = PVDReader(FileName=os.path.join(series, part + '.pvd'))
     reader.UpdatePipelineInformation()
@@ -50,7 +52,7 @@ for part in ('particles', 'machine'):
     pd = data.GetPointData()
     names = sorted(pd.GetArrayName(i) for i in range(pd.GetNumberOfArrays()))
     check(names == sorted(want.get('point_arrays', [])), f'{part}: arrays {names}')
-    if want['points'] > 0:
+    if want['points'] > 0 and 'xyz' in want:
         points = vtk_to_numpy(data.GetPoints().GetData())
         check(points.reshape(-1).tolist() == want['xyz'], f'{part}: positions differ from what tilth held')
     for name, values in want.get('values', {}).items():
