@@ -22,8 +22,8 @@
 #include "dem/bed/bed.h"
 #include "dem/bonds/bond_timestep.h"
 #include "dem/step.h"
-#include "report/run_report.h"
 #include "model/model.h"
+#include "report/run_report.h"
 #include "scene/spec.h"
 
 namespace tilth::app {

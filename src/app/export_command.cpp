@@ -24,8 +24,10 @@ couple::ParticleFieldSet field_names(const fs::path& summary, const dem::State& 
   if (fs::exists(summary)) {
     try {
       const YAML::Node s = YAML::LoadFile(summary.string());  // JSON is YAML
-      for (const auto& n : s["bed"]["material_names"]) f.material_names.push_back(n.as<std::string>());
-      for (const auto& n : s["bed"]["clump_templates"]) f.template_names.push_back(n.as<std::string>());
+      for (const auto& n : s["bed"]["material_names"])
+        f.material_names.push_back(n.as<std::string>());
+      for (const auto& n : s["bed"]["clump_templates"])
+        f.template_names.push_back(n.as<std::string>());
     } catch (const YAML::Exception& e) {
       throw InputError({summary.string(), 0, 0}, fmt::format("cannot read it: {}", e.what()));
     }
@@ -47,19 +49,21 @@ int export_command(const ExportOptions& opt) {
   const fs::path in(opt.input);
   if (fs::is_regular_file(in)) {
     dem::State bed = dem::load_bed(in.string());
-    const fs::path out = opt.output.empty() ? fs::path(in).replace_extension(".vtp") : fs::path(opt.output);
+    const fs::path out =
+        opt.output.empty() ? fs::path(in).replace_extension(".vtp") : fs::path(opt.output);
     couple::StartLayers layers;
     layers.remember(bed);  // the saved bed is its own start
-    post::write_vtp(out.string(), couple::particle_polydata(bed, field_names({}, bed), layers, nullptr));
+    post::write_vtp(out.string(),
+                    couple::particle_polydata(bed, field_names({}, bed), layers, nullptr));
     fmt::print("tilth export: {} particles from {} -> {}\n", bed.n, in.string(), out.string());
     return kExitOk;
   }
-  if (!fs::is_directory(in))
-    throw InputError({opt.input, 0, 0}, "no such bed file or run folder");
+  if (!fs::is_directory(in)) throw InputError({opt.input, 0, 0}, "no such bed file or run folder");
   std::vector<fs::path> snaps;
   if (fs::is_directory(in / "snapshots"))
     for (const auto& e : fs::directory_iterator(in / "snapshots"))
-      if (e.path().extension() == ".tbed" && e.path().stem() != "failure") snaps.push_back(e.path());
+      if (e.path().extension() == ".tbed" && e.path().stem() != "failure")
+        snaps.push_back(e.path());
   std::sort(snaps.begin(), snaps.end());
   if (snaps.empty())
     throw InputError({opt.input, 0, 0},

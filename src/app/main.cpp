@@ -81,15 +81,16 @@ int main(int argc, char** argv) {
       cli.add_subcommand("check", "validate a scene and print what the run will hold and cost");
   add_scene_options(check);
   app::ExportOptions eopt;
-  CLI::App* export_cmd = cli.add_subcommand(
-      "export", "write a bed file, or a run's bed snapshots, as ParaView files");
+  CLI::App* export_cmd =
+      cli.add_subcommand("export", "write a bed file, or a run's bed snapshots, as ParaView files");
   export_cmd->add_option("INPUT", eopt.input, "bed file (.tbed), or a run's output folder")
       ->required();
-  export_cmd->add_option("-o,--output", eopt.output,
-                         "file (.vtp) or folder to write (default BED.vtp, OUT/paraview_snapshots)");
+  export_cmd->add_option(
+      "-o,--output", eopt.output,
+      "file (.vtp) or folder to write (default BED.vtp, OUT/paraview_snapshots)");
   app::ReportOptions repopt;
-  CLI::App* report = cli.add_subcommand(
-      "report", "write OUT/report.html for a run's or a study's output folder");
+  CLI::App* report =
+      cli.add_subcommand("report", "write OUT/report.html for a run's or a study's output folder");
   report->add_option("OUT", repopt.folder, "output folder of tilth run or tilth study")->required();
   app::StudyOptions sopt;
   CLI::App* study = cli.add_subcommand(

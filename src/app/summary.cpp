@@ -71,10 +71,13 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
   // are before it: bed.wall_s).
   const couple::WallByPart& wall = sim.wall_by_part();
   post::Json parts = post::Json::object();
-  const std::pair<const char*, double> part_list[] = {
-      {"bed", wall.bed},  {"machine", wall.machine},   {"sources", wall.sources},
-      {"log", wall.log},  {"frames", wall.frames},     {"paraview", wall.paraview},
-      {"snapshots", wall.snapshots}};
+  const std::pair<const char*, double> part_list[] = {{"bed", wall.bed},
+                                                      {"machine", wall.machine},
+                                                      {"sources", wall.sources},
+                                                      {"log", wall.log},
+                                                      {"frames", wall.frames},
+                                                      {"paraview", wall.paraview},
+                                                      {"snapshots", wall.snapshots}};
   double counted = 0.0;
   for (const auto& [name, s] : part_list) {
     parts[name] = s;

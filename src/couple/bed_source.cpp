@@ -116,7 +116,8 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
   auto settle = [&]() {
     constexpr std::uint64_t kCheckEvery = 100;
     std::vector<double> ke;
-    dem::SettleResult res = dem::settle(model, *state, f.settle_energy, max_steps, kCheckEvery, &ke);
+    dem::SettleResult res =
+        dem::settle(model, *state, f.settle_energy, max_steps, kCheckEvery, &ke);
     for (std::size_t k = 0; k < ke.size(); ++k) {
       const auto steps = std::min<std::uint64_t>((k + 1) * kCheckEvery, res.steps);
       r.settle_t.push_back(r.settle_time + static_cast<double>(steps) * model.dt());

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "dem/bonds/bonds.h"
 #include "couple/particle_fields.h"
+#include "dem/bonds/bonds.h"
 #include "dem/state.h"
 #include "mbd/multibody.h"
 #include "model/model.h"

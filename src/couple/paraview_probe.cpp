@@ -21,9 +21,11 @@ post::VtpPolyData particle_polydata(const dem::State& bed, const ParticleFieldSe
   }
   post::VtpArray& id = d.add_point_ints("id");
   for (std::size_t i = 0; i < n; ++i) id.ints.push_back(static_cast<std::int32_t>(bed.id[i]));
-  d.add_point_reals("radius").reals.assign(bed.radius.begin(), bed.radius.begin() + static_cast<long>(n));
+  d.add_point_reals("radius").reals.assign(bed.radius.begin(),
+                                           bed.radius.begin() + static_cast<long>(n));
   post::VtpArray& v = d.add_point_reals("velocity", 3);
-  for (std::size_t i = 0; i < n; ++i) v.reals.insert(v.reals.end(), {bed.vx[i], bed.vy[i], bed.vz[i]});
+  for (std::size_t i = 0; i < n; ++i)
+    v.reals.insert(v.reals.end(), {bed.vx[i], bed.vy[i], bed.vz[i]});
   post::VtpArray& material = d.add_point_ints("material");
   for (std::size_t i = 0; i < n; ++i) material.ints.push_back(bed.material[i]);
   post::VtpArray& layer = d.add_point_ints("start_layer");

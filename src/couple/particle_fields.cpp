@@ -30,11 +30,12 @@ std::size_t clump_template_count(const dem::State& bed) {
 std::vector<std::int32_t> particle_kinds(const dem::State& bed, std::size_t material_count) {
   std::vector<std::int32_t> kind(bed.n);
   std::vector<std::uint32_t> templ_of(bed.clumps.next_id, 0);
-  for (std::size_t c = 0; c < bed.clumps.size(); ++c) templ_of[bed.clumps.id[c]] = bed.clumps.templ[c];
+  for (std::size_t c = 0; c < bed.clumps.size(); ++c)
+    templ_of[bed.clumps.id[c]] = bed.clumps.templ[c];
   const auto nm = static_cast<std::int32_t>(material_count);
   for (std::size_t i = 0; i < bed.n; ++i)
     kind[i] = bed.is_member(i) ? nm + static_cast<std::int32_t>(templ_of[bed.body[i]])
-                  : static_cast<std::int32_t>(bed.material[i]);
+                               : static_cast<std::int32_t>(bed.material[i]);
   return kind;
 }
 

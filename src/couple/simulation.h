@@ -34,13 +34,13 @@ struct SignalStats {
 
 // Wall time of a run by part (s), for summary.json's run.wall_by_part_s and the report.
 struct WallByPart {
-  double bed = 0.0;       // DEM steps (contacts, bonds, liquid, the walls' forces)
-  double machine = 0.0;   // Bullet steps and placing the link walls
-  double sources = 0.0;   // streams and nozzles
-  double log = 0.0;       // log rows and statistics
-  double frames = 0.0;    // still images
-  double paraview = 0.0;  // ParaView files
-  double snapshots = 0.0; // bed files
+  double bed = 0.0;        // DEM steps (contacts, bonds, liquid, the walls' forces)
+  double machine = 0.0;    // Bullet steps and placing the link walls
+  double sources = 0.0;    // streams and nozzles
+  double log = 0.0;        // log rows and statistics
+  double frames = 0.0;     // still images
+  double paraview = 0.0;   // ParaView files
+  double snapshots = 0.0;  // bed files
 };
 
 class Simulation {

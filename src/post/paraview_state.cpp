@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "post/json.h"
+#include "post/markup.h"
 
 namespace tilth::embedded {
 extern const std::string_view paraview_state_pvsm;  // post/paraview_state.pvsm.in
@@ -28,20 +29,13 @@ void fill(std::string& text, const std::string& name, const std::string& value) 
   text.replace(at, key.size(), value);
 }
 
-// XML attribute text (a folder may hold '&').
-std::string attribute(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '&' ? "&amp;" : c == '"' ? "&quot;" : c == '<' ? "&lt;" : std::string(1, c);
-  return out;
-}
-
 }  // namespace
 
 void write_paraview_state(const std::string& folder, const Vec3& lo, const Vec3& hi) {
   const std::string dir = std::filesystem::absolute(folder).lexically_normal().string();
   std::string text(embedded::paraview_state_pvsm);
-  fill(text, "PARTICLES_PVD", attribute(dir + "/particles.pvd"));
-  fill(text, "MACHINE_PVD", attribute(dir + "/machine.pvd"));
+  fill(text, "PARTICLES_PVD", escape_markup(dir + "/particles.pvd"));
+  fill(text, "MACHINE_PVD", escape_markup(dir + "/machine.pvd"));
   // Side view along +y: the box's x-z face fills a 16:9 view, 10 % margin; ParaView's
   // view angle (30 degrees) is the vertical one.
   const Vec3 centre = 0.5 * (lo + hi);

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "post/json.h"
+#include "post/markup.h"
 
 namespace tilth::post {
 
@@ -20,21 +21,6 @@ struct Block {
   std::uint64_t bytes;
 };
 
-// XML attribute text: names come from scenes and URDF files.
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 class AppendedWriter {
  public:
   // Declares an array in the header and queues its bytes; returns the DataArray element.
@@ -42,7 +28,7 @@ class AppendedWriter {
                     std::uint64_t bytes) {
     std::string xml = fmt::format(
         R"(<DataArray type="{}" Name="{}" NumberOfComponents="{}" format="appended" offset="{}"/>)",
-        type, escaped(name), components, offset_);
+        type, escape_markup(name), components, offset_);
     blocks_.push_back({data, bytes});
     offset_ += sizeof(std::uint64_t) + bytes;
     return xml + "\n";
@@ -62,9 +48,9 @@ class AppendedWriter {
 
 // VTK's ascii encoding of a string array: each string's bytes as numbers, NUL-ended.
 std::string string_array(const VtpPolyData::Strings& s) {
-  std::string xml = fmt::format(
-      R"(<DataArray type="String" Name="{}" NumberOfTuples="{}" format="ascii">)",
-      escaped(s.name), s.values.size());
+  std::string xml =
+      fmt::format(R"(<DataArray type="String" Name="{}" NumberOfTuples="{}" format="ascii">)",
+                  escape_markup(s.name), s.values.size());
   for (const std::string& v : s.values) {
     for (unsigned char c : v) xml += fmt::format("{} ", static_cast<int>(c));
     xml += "0 ";
@@ -118,7 +104,8 @@ void write_vtp(const std::string& path, const VtpPolyData& d) {
     }
   }
   poly_offsets.resize(triangles);
-  for (std::size_t t = 0; t < triangles; ++t) poly_offsets[t] = static_cast<std::int32_t>(3 * t + 3);
+  for (std::size_t t = 0; t < triangles; ++t)
+    poly_offsets[t] = static_cast<std::int32_t>(3 * t + 3);
 
   AppendedWriter w;
   std::string xml =
@@ -184,7 +171,7 @@ void PvdCollection::add(double time, const std::string& file) {
       "<Collection>\n";
   for (const Entry& e : entries_)
     xml += fmt::format("<DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>\n", e.time,
-                       escaped(e.file));
+                       escape_markup(e.file));
   xml += "</Collection>\n</VTKFile>\n";
   write_atomically(path_, xml);
 }

@@ -13,19 +13,19 @@ namespace tilth::post {
 struct VtpArray {
   std::string name;
   int components = 1;
-  std::vector<double> reals;        // components per tuple, interleaved
-  std::vector<std::int32_t> ints;   // components per tuple, when `integer`
+  std::vector<double> reals;       // components per tuple, interleaved
+  std::vector<std::int32_t> ints;  // components per tuple, when `integer`
   bool integer = false;
 };
 
 // Points with one vertex cell each (particles) and/or triangles (meshes), their arrays,
 // and string field data (names of the links, of the materials).
 struct VtpPolyData {
-  std::vector<double> points;          // m, x y z per point
-  bool vertex_per_point = false;       // one vertex cell per point (particles)
-  std::vector<std::int32_t> triangles; // 3 point indices per triangle
+  std::vector<double> points;           // m, x y z per point
+  bool vertex_per_point = false;        // one vertex cell per point (particles)
+  std::vector<std::int32_t> triangles;  // 3 point indices per triangle
   std::vector<VtpArray> point_data;
-  std::vector<VtpArray> cell_data;     // per triangle (vertex cells take none)
+  std::vector<VtpArray> cell_data;  // per triangle (vertex cells take none)
   struct Strings {
     std::string name;
     std::vector<std::string> values;

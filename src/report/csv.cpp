@@ -70,8 +70,9 @@ CsvTable read_csv(const std::string& path) {
   t.header = std::move(recs[0]);
   for (std::size_t r = 1; r < recs.size(); ++r) {
     if (recs[r].size() != t.header.size())
-      throw InputError({path, static_cast<int>(r + 1), 1},
-                       fmt::format("{} fields, the header has {}", recs[r].size(), t.header.size()));
+      throw InputError(
+          {path, static_cast<int>(r + 1), 1},
+          fmt::format("{} fields, the header has {}", recs[r].size(), t.header.size()));
     t.rows.push_back(std::move(recs[r]));
   }
   return t;

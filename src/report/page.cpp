@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "post/markup.h"
 
 namespace tilth::embedded {
 extern const std::string_view uplot_js;    // third_party/uplot/uPlot.iife.min.js
@@ -15,20 +16,7 @@ extern const std::string_view report_css;  // src/report/report.css
 
 namespace tilth::report {
 
-std::string escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& text) { return post::escape_markup(text); }
 
 std::string table(const std::vector<std::string>& header,
                   const std::vector<std::vector<std::string>>& rows, bool raw_html) {
@@ -93,13 +81,15 @@ std::string Page::frames(const std::vector<std::string>& files, const std::vecto
   const std::size_t shown = std::min<std::size_t>(8, files.size());
   for (std::size_t s = 0; s < shown; ++s) {
     const std::size_t k = shown > 1 ? s * (files.size() - 1) / (shown - 1) : 0;
-    h += fmt::format("<figure><img class=\"frame\" src=\"{}\" alt=\"frame at {:.3f} s\"><figcaption>"
-                     "{:.3f} s</figcaption></figure>",
-                     escape(files[k]), times[k], times[k]);
+    h += fmt::format(
+        "<figure><img class=\"frame\" src=\"{}\" alt=\"frame at {:.3f} s\"><figcaption>"
+        "{:.3f} s</figcaption></figure>",
+        escape(files[k]), times[k], times[k]);
   }
-  h += "</div>\n<div class=\"viewer\"><img id=\"frame-view\" class=\"frame\" alt=\"frame\"><br>"
-       "<button id=\"frame-play\">play</button> <input id=\"frame-slider\" type=\"range\" min=\"0\" "
-       "value=\"0\"> <span id=\"frame-time\"></span></div>\n";
+  h +=
+      "</div>\n<div class=\"viewer\"><img id=\"frame-view\" class=\"frame\" alt=\"frame\"><br>"
+      "<button id=\"frame-play\">play</button> <input id=\"frame-slider\" type=\"range\" min=\"0\" "
+      "value=\"0\"> <span id=\"frame-time\"></span></div>\n";
   return h;
 }
 
@@ -120,8 +110,8 @@ std::string Page::html() const {
       "<pre id=\"tilth-errors\" class=\"errors\"></pre><pre id=\"tilth-layout\" hidden></pre>\n"
       "<script type=\"application/json\" id=\"tilth-data\">{}</script>\n<script>{}</script>\n"
       "<script>{}</script>\n</body></html>\n",
-      escape(title_), embedded::uplot_css, embedded::report_css, escape(title_),
-      body_, json, embedded::uplot_js, embedded::report_js);
+      escape(title_), embedded::uplot_css, embedded::report_css, escape(title_), body_, json,
+      embedded::uplot_js, embedded::report_js);
 }
 
 }  // namespace tilth::report

@@ -94,23 +94,24 @@ std::string column_unit(const std::string& c) {
   return "1";
 }
 
-bool is_effort(const std::string& c) {
-  return column_unit(c) == "N m" || column_unit(c) == "N";
-}
+bool is_effort(const std::string& c) { return column_unit(c) == "N m" || column_unit(c) == "N"; }
 
 std::string run_table(const YAML::Node& s) {
   std::vector<std::vector<std::string>> rows = {
       {"scene", text(at(s, {"scene"}))},
-      {"status", text(at(s, {"status"})) + (at(s, {"message"}) ? ": " + text(at(s, {"message"})) : "")},
+      {"status",
+       text(at(s, {"status"})) + (at(s, {"message"}) ? ": " + text(at(s, {"message"})) : "")},
       {"tilth version", text(at(s, {"tilth_version"}))},
       {"simulated", num(number(at(s, {"run", "simulated_s"}))) + " s"},
       {"steps", text(at(s, {"run", "steps"}), "-")},
       {"wall time", num(number(at(s, {"run", "wall_s"})), 4) + " s (stepping loop)"},
       {"threads", text(at(s, {"run", "threads"}), "-")}};
   if (at(s, {"time", "dem_dt_s"}))
-    rows.push_back({"DEM time step", num(number(at(s, {"time", "dem_dt_s"}))) + " s (Rayleigh time " +
-                                         num(number(at(s, {"time", "rayleigh_time_s"})), 4) + " s)"});
-  if (at(s, {"time", "mbd_dt_s"})) rows.push_back({"Bullet time step", num(number(at(s, {"time", "mbd_dt_s"}))) + " s"});
+    rows.push_back(
+        {"DEM time step", num(number(at(s, {"time", "dem_dt_s"}))) + " s (Rayleigh time " +
+                              num(number(at(s, {"time", "rayleigh_time_s"})), 4) + " s)"});
+  if (at(s, {"time", "mbd_dt_s"}))
+    rows.push_back({"Bullet time step", num(number(at(s, {"time", "mbd_dt_s"}))) + " s"});
   if (at(s, {"bed", "particles"})) rows.push_back({"particles", text(at(s, {"bed", "particles"}))});
   return table({"", ""}, rows);
 }
@@ -168,8 +169,8 @@ std::string signals_html(Page& page, const YAML::Node& s, const CsvTable& log,
   for (std::size_t c = 1; c < log.header.size(); ++c) {
     const YAML::Node st = at(s, {"signals", log.header[c]});
     rows.push_back({log.header[c], column_unit(log.header[c]), num(number(at(st, {"mean"}))),
-                    num(number(at(st, {"min"}))), num(number(at(st, {"max"}))), num(number(at(st, {"rms"}))),
-                    text(at(st, {"steadiness", "steady"}), "-")});
+                    num(number(at(st, {"min"}))), num(number(at(st, {"max"}))),
+                    num(number(at(st, {"rms"}))), text(at(st, {"steadiness", "steady"}), "-")});
   }
   std::string h = fmt::format(
       "<p>{} rows, t = {} .. {} s. Statistics over t &ge; {} s (the dashed line in the plots); "
@@ -205,7 +206,8 @@ std::string crank_html(Page& page, const YAML::Node& s, const CsvTable& log,
                            cyc.turns, num(from)),
                fmt::format("{} angle [deg]", joint), column_unit(log.header[c]));
       ch.x = cyc.angle_deg;
-      ch.series = {{"mean", cyc.mean}, {"min", cyc.min, false, true}, {"max", cyc.max, false, true}};
+      ch.series = {
+          {"mean", cyc.mean}, {"min", cyc.min, false, true}, {"max", cyc.max, false, true}};
       h += page.chart(std::move(ch));
     }
   }
@@ -243,7 +245,7 @@ std::string bed_html(Page& page, const YAML::Node& s) {
       {"particle density", num(number(at(b, {"particle_density_kg_m3"}))) + " kg/m^3"},
       {"bulk density (mean of cubes)", num(number(at(b, {"bulk_density_kg_m3"}))) + " kg/m^3"},
       {"bulk density min .. max", num(number(at(b, {"bulk_density_min_kg_m3"}))) + " .. " +
-                                       num(number(at(b, {"bulk_density_max_kg_m3"}))) + " kg/m^3"},
+                                      num(number(at(b, {"bulk_density_max_kg_m3"}))) + " kg/m^3"},
       {"file", text(at(s, {"settings", "bed", "file"}), "(none)")}};
   if (at(b, {"clumps"})) rows.push_back({"clumps", text(at(b, {"clumps"}))});
   std::string h = table({"", ""}, rows);
@@ -274,7 +276,8 @@ std::string bed_html(Page& page, const YAML::Node& s) {
     Chart ch("Bulk density in each measuring cube (x fastest, then y, then z)", "cube", "kg/m^3");
     ch.x = k;
     ch.series.push_back({"bulk density", v, true});
-    if (std::isfinite(want)) ch.series.push_back({"target (bed.fill.bulk_density)", target, false, true});
+    if (std::isfinite(want))
+      ch.series.push_back({"target (bed.fill.bulk_density)", target, false, true});
     h += page.chart(std::move(ch));
   }
   return h;
@@ -301,11 +304,13 @@ std::string write_run_report(const std::string& folder) {
     if (std::string crank = crank_html(page, s, log, cols); !crank.empty())
       page.section("Against the crank angle", crank);
   }
-  if (std::string frames = frames_html(page, dir, s); !frames.empty()) page.section("Frames", frames);
+  if (std::string frames = frames_html(page, dir, s); !frames.empty())
+    page.section("Frames", frames);
   if (at(s, {"bed"})) page.section("Bed preparation", bed_html(page, s));
-  page.section("Scene settings",
-               "<details><summary>the whole scene after --set (summary.json settings)</summary><pre>" +
-                   escape(YAML::Dump(at(s, {"settings"}))) + "</pre></details>\n");
+  page.section(
+      "Scene settings",
+      "<details><summary>the whole scene after --set (summary.json settings)</summary><pre>" +
+          escape(YAML::Dump(at(s, {"settings"}))) + "</pre></details>\n");
   const std::string out = (dir / "report.html").string();
   post::write_atomically(out, page.html());
   return out;

@@ -9,8 +9,9 @@ namespace tilth::report {
 
 XY min_max_thin(const std::vector<double>& x, const std::vector<double>& y, std::size_t buckets) {
   const std::size_t n = std::min(x.size(), y.size());
-  if (buckets == 0 || n <= 2 * buckets) return {{x.begin(), x.begin() + static_cast<long>(n)},
-                                                {y.begin(), y.begin() + static_cast<long>(n)}};
+  if (buckets == 0 || n <= 2 * buckets)
+    return {{x.begin(), x.begin() + static_cast<long>(n)},
+            {y.begin(), y.begin() + static_cast<long>(n)}};
   XY out;
   auto keep = [&](std::size_t i) {
     if (!out.x.empty() && out.x.back() == x[i] && out.y.back() == y[i]) return;
@@ -50,7 +51,8 @@ CrankCycle fold_by_angle(const std::vector<double>& t, const std::vector<double>
     last = angle_rad[i];
     double turn = std::fmod(angle_rad[i], kTurn);
     if (turn < 0.0) turn += kTurn;
-    const auto b = std::min(bins - 1, static_cast<std::size_t>(turn / kTurn * static_cast<double>(bins)));
+    const auto b =
+        std::min(bins - 1, static_cast<std::size_t>(turn / kTurn * static_cast<double>(bins)));
     sum[b] += value[i];
     ++count[b];
     c.min[b] = std::isnan(c.min[b]) ? value[i] : std::min(c.min[b], value[i]);

@@ -47,7 +47,8 @@ std::string write_study_report(const std::string& folder) {
     if (!c) throw InputError({csv_path, 1, 1}, fmt::format("no column '{}'", name));
     return *c;
   };
-  const std::size_t ref_col = col("reference"), exit_col = col("exit_code"), wall_col = col("wall_s");
+  const std::size_t ref_col = col("reference"), exit_col = col("exit_code"),
+                    wall_col = col("wall_s");
   const std::size_t run_col = col("run");
   std::vector<std::string> responses;
   for (const std::string& h : t.header)
@@ -77,7 +78,8 @@ std::string write_study_report(const std::string& folder) {
   // Error against cost: the runs that finished, in order of wall time.
   std::vector<std::size_t> done;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
-    if (t.rows[i][exit_col] == "0" && std::isfinite(leading_number(t.rows[i][wall_col]))) done.push_back(i);
+    if (t.rows[i][exit_col] == "0" && std::isfinite(leading_number(t.rows[i][wall_col])))
+      done.push_back(i);
   std::sort(done.begin(), done.end(), [&](std::size_t a, std::size_t b) {
     return leading_number(t.rows[a][wall_col]) < leading_number(t.rows[b][wall_col]);
   });
@@ -102,9 +104,10 @@ std::string write_study_report(const std::string& folder) {
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return leading_number(t.rows[a][v]) < leading_number(t.rows[b][v]);
     });
-    const bool numeric = !order.empty() && std::all_of(order.begin(), order.end(), [&](std::size_t i) {
-      return std::isfinite(leading_number(t.rows[i][v]));
-    });
+    const bool numeric =
+        !order.empty() && std::all_of(order.begin(), order.end(), [&](std::size_t i) {
+          return std::isfinite(leading_number(t.rows[i][v]));
+        });
     std::string against;
     for (const std::string& r : responses) {
       if (!numeric) break;
@@ -130,7 +133,8 @@ std::string write_study_report(const std::string& folder) {
     figs += fmt::format("<p><img class=\"figure\" src=\"{0}\" alt=\"{0}\"></p>\n", escape(p));
   if (!figs.empty()) page.section("The study's plots (tilth study, gnuplot)", figs);
   if (fs::exists(dir / "analysis.md"))
-    page.section("Analysis (analysis.md)", "<pre>" + escape(read_text(dir / "analysis.md")) + "</pre>\n");
+    page.section("Analysis (analysis.md)",
+                 "<pre>" + escape(read_text(dir / "analysis.md")) + "</pre>\n");
   const std::string out = (dir / "report.html").string();
   post::write_atomically(out, page.html());
   return out;

@@ -22,7 +22,9 @@ namespace {
 using testing::TempDir;
 
 // JSON of exact doubles (17 digits) and integers, for the comparison in Python.
-std::string list(const std::vector<double>& v) { return fmt::format("[{:.17g}]", fmt::join(v, ",")); }
+std::string list(const std::vector<double>& v) {
+  return fmt::format("[{:.17g}]", fmt::join(v, ","));
+}
 std::string list(const std::vector<long>& v) { return fmt::format("[{}]", fmt::join(v, ",")); }
 std::string strings(const std::vector<std::string>& v) {
   std::vector<std::string> q;
@@ -68,9 +70,9 @@ MachineTruth machine_truth(const model::Model& m, const mbd::Multibody& mb) {
 
 TEST(Paraview, MachineSeriesHoldsEveryLinkAtItsPoseAndTheStateShowsIt) {
   TempDir dir;
-  model::Model m = testing::compile_scene(testing::source_dir() + "/scenes/m1_fourbar.yaml",
-                                          {{"time.end", "0.1 s"},
-                                           {"output.paraview.every", "0.05 s"}});
+  model::Model m =
+      testing::compile_scene(testing::source_dir() + "/scenes/m1_fourbar.yaml",
+                             {{"time.end", "0.1 s"}, {"output.paraview.every", "0.05 s"}});
   std::filesystem::create_directories(dir.path() / "out");
   couple::Simulation sim(m, (dir.path() / "out").string());
   sim.advance(0.1);
@@ -163,16 +165,44 @@ TEST(Paraview, ParticleSeriesHoldsEveryFieldOfTheBed) {
   EXPECT_EQ(read_back(dir, truth), 0);
 }
 
+// Liquid content and bond counts, written when the scene has liquid and bonds: three
+// spheres, the first two bonded to the third, the middle one wet.
+TEST(Paraview, LiquidAndBondFieldsAreWrittenAsTheSceneHasThem) {
+  TempDir dir;
+  dem::State s;
+  for (int i = 0; i < 3; ++i) s.add_sphere(Vec3(0.02 * i, 0.0, 0.01), 0.01, 2300.0, 0);
+  s.liquid = {0.0, 0.25 * s.mass[1], 0.0};
+  dem::Bonds bonds;
+  bonds.id_a = {s.id[0], s.id[1]};
+  bonds.id_b = {s.id[2], s.id[2]};
+  couple::ParticleFieldSet fields{{"soil"}, {}, true, true};
+  couple::StartLayers layers;
+  layers.remember(s);
+  std::filesystem::create_directories(dir.path() / "lb");
+  post::write_vtp((dir.path() / "lb" / "particles_000000.vtp").string(),
+                  couple::particle_polydata(s, fields, layers, &bonds));
+  post::PvdCollection((dir.path() / "lb" / "particles.pvd").string())
+      .add(0.0, "particles_000000.vtp");
+  const std::string truth = fmt::format(
+      R"({{"particles": {{"times": [0], "last_file": "particles_000000.vtp", "points": 3,
+  "point_arrays": ["id", "radius", "velocity", "material", "start_layer", "liquid_content", "bond_count"],
+  "values": {{"liquid_content": [0, {:.17g}, 0], "bond_count": [1, 1, 2], "start_layer": [0, 0, 0]}}}}}})",
+      0.25 * s.mass[1] / s.mass[1]);
+  EXPECT_EQ(read_back(dir, truth, (dir.path() / "lb").string()), 0);
+}
+
 // tilth export: a run's bed snapshots as a series (names from its summary.json), and one
 // bed file as one .vtp, equal to the bed files they came from.
 TEST(Paraview, ExportTurnsSnapshotsAndBedFilesIntoParaviewFiles) {
   TempDir dir;
   const std::string scene = dir.write("s.yaml", kStrawBed);
   const std::string out = (dir.path() / "out").string();
-  const std::string run = fmt::format("{} run {} --set output.snapshots.every=0.002s --out {} > {}/log 2>&1",
-                                      TILTH_PROGRAM, scene, out, dir.path().string());
+  const std::string run =
+      fmt::format("{} run {} --set output.snapshots.every=0.002s --out {} > {}/log 2>&1",
+                  TILTH_PROGRAM, scene, out, dir.path().string());
   ASSERT_EQ(std::system(run.c_str()), 0);
-  const std::string exp = fmt::format("{} export {} >> {}/log 2>&1", TILTH_PROGRAM, out, dir.path().string());
+  const std::string exp =
+      fmt::format("{} export {} >> {}/log 2>&1", TILTH_PROGRAM, out, dir.path().string());
   ASSERT_EQ(std::system(exp.c_str()), 0);
   const dem::State last = dem::load_bed(out + "/snapshots/000002.tbed");
   std::vector<double> xyz;
@@ -191,9 +221,9 @@ TEST(Paraview, ExportTurnsSnapshotsAndBedFilesIntoParaviewFiles) {
   EXPECT_EQ(read_back(dir, truth, out + "/paraview_snapshots"), 0);
 
   // One bed file, without a run's names: materials by number.
-  const std::string one = fmt::format("{} export {}/bed.tbed -o {}/one/particles_000000.vtp >> {}/log 2>&1",
-                                      TILTH_PROGRAM, dir.path().string(), dir.path().string(),
-                                      dir.path().string());
+  const std::string one =
+      fmt::format("{} export {}/bed.tbed -o {}/one/particles_000000.vtp >> {}/log 2>&1",
+                  TILTH_PROGRAM, dir.path().string(), dir.path().string(), dir.path().string());
   std::filesystem::create_directories(dir.path() / "one");
   ASSERT_EQ(std::system(one.c_str()), 0);
   const dem::State bed = dem::load_bed((dir.path() / "bed.tbed").string());

@@ -19,7 +19,8 @@ using testing::TempDir;
 
 TEST(ReportCsv, QuotedFieldsAndACutLastRow) {
   TempDir dir;
-  const std::string p = dir.write("a.csv", "run,message\n000,\"stopped, at \"\"t\"\"\nline 2\"\n001,ok\n002,cu");
+  const std::string p =
+      dir.write("a.csv", "run,message\n000,\"stopped, at \"\"t\"\"\nline 2\"\n001,ok\n002,cu");
   const CsvTable t = read_csv(p);
   ASSERT_EQ(t.rows.size(), 2u);  // the unfinished last row is dropped
   EXPECT_EQ(t.rows[0][1], "stopped, at \"t\"\nline 2");
@@ -36,7 +37,8 @@ TEST(ReportCsv, AShortRowIsRefusedWithItsLine) {
     FAIL() << "a row of one field under a header of two was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().line, 3);
-    EXPECT_NE(std::string(e.what()).find("1 fields, the header has 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("1 fields, the header has 2"), std::string::npos)
+        << e.what();
   }
   const std::string q = dir.write("log2.csv", "t,x\n0,1\n0.1,abc\n");
   EXPECT_THROW(numeric_columns(read_csv(q), q), InputError);
@@ -80,7 +82,8 @@ TEST(ReportSeries, FoldByAngleGivesTheSignalOfOneTurn) {
     // The bin mean of 10 sin over [lo, hi): 10 (cos lo - cos hi) / (hi - lo), plus 2; the
     // samples' mean differs from it by up to half a sample's step times the slope,
     // 10 omega dt / 2 = 3.1e-3.
-    const double deg = std::numbers::pi / 180.0, lo = 5.0 * deg * static_cast<double>(b), hi = lo + 5.0 * deg;
+    const double deg = std::numbers::pi / 180.0, lo = 5.0 * deg * static_cast<double>(b),
+                 hi = lo + 5.0 * deg;
     const double want = 10.0 * (std::cos(lo) - std::cos(hi)) / (hi - lo) + 2.0;
     EXPECT_NEAR(c.mean[b], want, 3.2e-3) << "bin " << b;
     EXPECT_NEAR(c.angle_deg[b], 2.5 + 5.0 * static_cast<double>(b), 1e-12);
@@ -99,7 +102,7 @@ TEST(ReportPage, TextIsEscapedAndScriptDataCannotCloseItsElement) {
   page.section("s", page.chart(c));
   const std::string html = page.html();
   EXPECT_EQ(html.find("</script><script>alert"), std::string::npos);
-  EXPECT_NE(html.find("<\\/script>"), std::string::npos);  // in the JSON
+  EXPECT_NE(html.find("<\\/script>"), std::string::npos);     // in the JSON
   EXPECT_NE(html.find("\"y\":[1,null]"), std::string::npos);  // NaN is a gap
 }
 

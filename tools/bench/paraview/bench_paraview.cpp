@@ -44,7 +44,11 @@ void BM_ParticleFile(benchmark::State& st) {
   st.counters["MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
   std::filesystem::remove(path);
 }
-BENCHMARK(BM_ParticleFile)->Arg(100'000)->Arg(600'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ParticleFile)
+    ->Arg(100'000)
+    ->Arg(600'000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 
