@@ -16,6 +16,7 @@ option(TILTH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TILTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(TILTH_SKIP_MODULES "" CACHE STRING "Modules under src/ not to build (development aid)")
 option(TILTH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(TILTH_FUZZ "Build the libFuzzer harnesses of tools/fuzz (clang; implies TILTH_SANITIZE)" OFF)
 
 find_package(PkgConfig REQUIRED)
 # Why: Debian ships both precisions; only this module adds BT_USE_DOUBLE_PRECISION (STACK.md).
@@ -39,6 +40,9 @@ target_compile_options(tilth_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshado
 if(TILTH_WERROR)
   target_compile_options(tilth_warnings INTERFACE -Werror)
 endif()
+if(TILTH_FUZZ)
+  set(TILTH_SANITIZE ON)
+endif()
 if(TILTH_SANITIZE)
   target_compile_options(tilth_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(tilth_warnings INTERFACE -fsanitize=address,undefined)
@@ -56,8 +60,16 @@ function(tilth_embed target symbol file)
   target_sources(${target} PRIVATE ${output})
 endfunction()
 
+if(TILTH_FUZZ)
+  # Coverage for libFuzzer in every tilth library; the harnesses link the fuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 set(TILTH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
+if(TILTH_FUZZ)
+  add_subdirectory(tools/fuzz)
+endif()
 
 if(TILTH_BUILD_TESTS)
   enable_testing()

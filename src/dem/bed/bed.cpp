@@ -44,12 +44,14 @@ struct Reader {
   const std::vector<char>& b;
   std::size_t pos;
   const std::string& path;
-  void need(std::size_t k) {
-    if (pos + k > b.size()) throw InputError({path}, "bed file is truncated (expected more data)");
+  // Written so that a corrupt count cannot overflow past the check (found by fuzzing).
+  void need(std::size_t count, std::size_t each) {
+    if (count > (b.size() - pos) / each)
+      throw InputError({path}, "bed file is truncated (expected more data)");
   }
   template <class T>
   T get() {
-    need(sizeof(T));
+    need(1, sizeof(T));
     T v;
     std::memcpy(&v, b.data() + pos, sizeof(T));
     pos += sizeof(T);
@@ -57,7 +59,7 @@ struct Reader {
   }
   template <class T>
   void get_array(std::vector<T>& v, std::size_t n) {
-    need(n * sizeof(T));
+    need(n, sizeof(T));
     v.resize(n);
     // Through void*: Eigen vectors are plain doubles but not formally trivially assignable.
     std::memcpy(static_cast<void*>(v.data()), b.data() + pos, n * sizeof(T));
@@ -254,7 +256,15 @@ State load_bed(const std::string& path) {
     throw InputError({path}, fmt::format("bed file format version {} is not supported "
                                          "(this build reads version {}); prepare the bed again",
                                          version, kBedFormatVersion));
-  if (size > (1ULL << 40)) throw InputError({path}, "bed file header is corrupt");
+  // The header's size must fit in the file: a corrupt one would allocate that much first.
+  std::error_code ec;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
+  const std::uint64_t after_header = sizeof(magic) + sizeof(version) + sizeof(size);
+  if (ec || file_size < after_header + sizeof(std::uint64_t) ||
+      size > file_size - after_header - sizeof(std::uint64_t))
+    throw InputError({path}, fmt::format("bed file is truncated or its header is corrupt (it "
+                                         "announces {} bytes)",
+                                         size));
   std::vector<char> b(size);
   in.read(b.data(), static_cast<std::streamsize>(size));
   std::uint64_t sum = 0;

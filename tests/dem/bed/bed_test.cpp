@@ -103,6 +103,21 @@ TEST(DemBed, BedFileRoundTripAndChecks) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("version 99"), std::string::npos) << e.what();
   }
+  // A payload size past the file's end (the header is not under the checksum): refused
+  // before anything is allocated for it (fuzzing found 512 GB asked for, then killed).
+  save_bed(s, path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(12);
+    const std::uint64_t size = 1ULL << 39;
+    f.write(reinterpret_cast<const char*>(&size), sizeof size);
+  }
+  try {
+    load_bed(path);
+    FAIL() << "a 512 GB payload size accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("header is corrupt"), std::string::npos) << e.what();
+  }
   std::filesystem::remove(path);
 }
 

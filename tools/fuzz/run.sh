@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Builds the fuzz harnesses (clang, ASan + UBSan, libFuzzer) in build-fuzz/ and runs each
+# on the committed corpus (tools/fuzz/corpus/TARGET) plus seeds from the repository: the
+# scenes, studies and bad-input suite, the URDF models, the STL meshes, a bed file.
+#   bash tools/fuzz/run.sh RUNS [TARGET ...]    e.g. RUNS=100000 for the long runs
+# New inputs that add coverage go to build-fuzz/corpus/TARGET (merge them into the committed
+# corpus with -merge=1 when they matter); a crash stops with its input in build-fuzz/.
+# Exits non-zero when any harness finds a crash.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+runs=${1:-2000}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -eq 0 ] && targets=(scene units urdf stl bed study)
+
+cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DTILTH_FUZZ=ON \
+  -DTILTH_BUILD_TESTS=OFF -DTILTH_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+cmake --build build-fuzz -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") > /dev/null
+
+seeds=build-fuzz/seeds
+rm -rf "$seeds"
+mkdir -p "$seeds"/{scene,units,urdf,stl,bed,study}
+cp scenes/*.yaml tests/app/bad_input/*.yaml "$seeds/scene/"
+cp scenes/studies/*.yaml "$seeds/study/"
+find models -name '*.urdf' -exec cp {} "$seeds/urdf/" \;
+cp tests/app/bad_input/*.urdf "$seeds/urdf/"
+find meshes -name '*.stl' -size -64k -exec cp {} "$seeds/stl/" \;
+# Quantities as scenes write them: every value with a digit or a $ after "key: ".
+grep -ohE ':[[:space:]]+[^#{}\[]*[0-9$][^#{}\[,]*' scenes/*.yaml scenes/studies/*.yaml |
+  sed -E 's/^:[[:space:]]+//; s/[[:space:]]+$//' | sort -u | head -300 |
+  awk -v d="$seeds/units" '{ f = sprintf("%s/%03d", d, NR); printf "%s", $0 > f; close(f) }'
+
+status=0
+for t in "${targets[@]}"; do
+  mkdir -p "build-fuzz/corpus/$t" "tools/fuzz/corpus/$t"
+  echo "== fuzz_$t: $runs runs"
+  # Why -rss_limit_mb 4096: assimp and urdfdom allocate freely on odd input; a real leak or
+  # blow-up still shows.
+  if ! (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 "./tools/fuzz/fuzz_$t" -runs="$runs" \
+        -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \
+        "corpus/$t" "../tools/fuzz/corpus/$t" "seeds/$t" 2>&1 | tail -n 25); then
+    status=1
+  fi
+done
+exit $status
