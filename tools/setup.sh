@@ -16,6 +16,8 @@ packages=(
   # The tests read tilth's ParaView files with ParaView itself (pvpython, headless under
   # Xvfb) and open its reports in headless Chromium.
   python3-paraview python3-numpy xvfb xauth chromium python3-pil fonts-dejavu-core
+  # The fuzz smoke run: clang with libFuzzer and the sanitizers (tools/fuzz/run.sh).
+  clang libclang-rt-14-dev
 )
 # Extra packages a caller asks for (the benchmark adds liggghts).
 packages+=("$@")

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build everything with warnings as errors, run
-# every test (ctest). Exits non-zero if anything fails.
+# the fuzz smoke run, then every test (ctest). Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
 cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DTILTH_WERROR=ON
 cmake --build build-test -j"$(nproc)"
+# A fuzz smoke run: every input reader 2,000 times under ASan + UBSan, from the committed
+# corpus (docs/reliability.md); fails on any crash. Before ctest, whose summary ends the output.
+bash tools/fuzz/run.sh 2000
 cd build-test
 ctest --output-on-failure -j"$(nproc)"

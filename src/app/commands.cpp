@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -345,6 +346,35 @@ int prepare_command(const RunOptions& opt) {
 
 namespace {
 
+// The signal that asked the run to stop (SIGINT, SIGTERM), or 0.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void request_stop(int signal) { g_stop_signal = signal; }
+
+// SIGINT and SIGTERM end the run after the step in progress, with every output written;
+// the previous handlers come back when the run is over.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = request_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
 // output.report: a report that cannot be written is said, not a failed run (the results
 // are all there).
 void write_report_of(const std::string& out) {
@@ -390,6 +420,8 @@ int run_command(const RunOptions& opt) {
   Progress progress(m.scene.time.end, isatty(STDERR_FILENO) != 0);
   sim.on_row = [&](const std::vector<double>& row) { progress.update(row[0]); };
   auto t0 = Clock::now();
+  StopOnSignals stop_on_signals;
+  sim.stop_requested = [] { return g_stop_signal != 0; };
   try {
     sim.advance(m.scene.time.end);
   } catch (const std::exception& e) {
@@ -405,6 +437,17 @@ int run_command(const RunOptions& opt) {
   }
   progress.finish();
   summary.set_run(sim, seconds_since(t0));
+  if (sim.interrupted()) {
+    // Everything so far is kept: log rows, frames, series; the summary says where it stopped.
+    const int sig = g_stop_signal;
+    summary.write("interrupted",
+                  fmt::format("stopped by {} at t = {:g} s of {:g} s",
+                              sig == SIGINT ? "SIGINT" : "SIGTERM", sim.time(), m.scene.time.end));
+    if (m.scene.output.report) write_report_of(out.string());
+    std::cerr << fmt::format("tilth: stopped by {} at t = {:g} s; outputs so far are in {}/\n",
+                             sig == SIGINT ? "SIGINT" : "SIGTERM", sim.time(), out.string());
+    return 128 + sig;
+  }
   summary.write("complete");
   if (m.scene.output.report) write_report_of(out.string());
   for (const std::string& w : summary.warnings()) std::cerr << "tilth: warning: " << w << "\n";

@@ -304,6 +304,10 @@ void Simulation::advance(double until) {
   while (time() + 0.5 * dt < until) {
     step();
     probes();
+    if (stop_requested && stop_requested()) {
+      interrupted_ = true;
+      return;
+    }
   }
 }
 

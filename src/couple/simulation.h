@@ -51,8 +51,12 @@ class Simulation {
              std::unique_ptr<dem::State> bed = {});
   ~Simulation();
 
-  // Steps until the simulated time reaches `until` (s). Throws NumericalError.
+  // Steps until the simulated time reaches `until` (s), or until `stop_requested` says so
+  // after a step (then interrupted() is true). Throws NumericalError.
   void advance(double until);
+  bool interrupted() const { return interrupted_; }
+  // Asked after every step (a signal handler's flag); empty: never stop early.
+  std::function<bool()> stop_requested;
   double time() const;
   long steps() const { return steps_; }  // base steps (DEM when there is a bed)
 
@@ -117,6 +121,7 @@ class Simulation {
   long next_frame_step_ = 0;
   long frame_every_steps_ = 0;
   WallByPart wall_;
+  bool interrupted_ = false;
   std::unique_ptr<ParaviewProbe> paraview_;
   long next_paraview_step_ = 0;
   long paraview_every_steps_ = 0;

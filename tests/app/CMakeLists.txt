@@ -7,3 +7,8 @@ tilth_add_test(app_render_command_test render_command_test.cpp)
 target_compile_definitions(app_render_command_test PRIVATE TILTH_BIN="$<TARGET_FILE:tilth>")
 target_link_libraries(app_render_command_test PRIVATE tilth_dem tilth_render tilth_test_support)
 add_dependencies(app_render_command_test tilth)
+
+tilth_add_test(app_signal_test signal_test.cpp)
+target_compile_definitions(app_signal_test PRIVATE TILTH_BIN="$<TARGET_FILE:tilth>")
+target_link_libraries(app_signal_test PRIVATE tilth_test_support yaml-cpp)
+add_dependencies(app_signal_test tilth)

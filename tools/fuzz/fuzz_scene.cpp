@@ -17,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);)
       if (line.rfind("#set ", 0) == 0) overrides.push_back(app::parse_override(line.substr(5)));
-    const scene::Document doc =
-        scene::Document::parse(text, std::string(TILTH_SOURCE_DIR) + "/scenes/fuzz.yaml", overrides);
+    const scene::Document doc = scene::Document::parse(
+        text, std::string(TILTH_SOURCE_DIR) + "/scenes/fuzz.yaml", overrides);
     const scene::SceneSpec spec = scene::parse_scene(doc);
     model::compile(spec);
   });

@@ -6,7 +6,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace tilth;
   const std::string path = fuzz::write_input(data, size, ".stl");
-  fuzz::expect_refusal_at_most(
-      [&] { model::load_mesh(path, Vec3(0.001, 0.001, 0.001), {"fuzz.urdf", 1, 1}); });
+  fuzz::expect_refusal_at_most([&] {
+    model::load_mesh(path, Vec3(0.001, 0.001, 0.001), {"fuzz.urdf", 1, 1});
+  });
   return 0;
 }

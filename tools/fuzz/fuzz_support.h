@@ -25,8 +25,8 @@ inline std::string write_input(const std::uint8_t* data, std::size_t size, const
   const std::filesystem::path folder = dir.empty() ? own : dir;
   std::filesystem::create_directories(folder);
   const std::string path = (folder / ("input" + ext)).string();
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data),
-                                              static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 

@@ -4,7 +4,8 @@
 # scenes, studies and bad-input suite, the URDF models, the STL meshes, a bed file.
 #   bash tools/fuzz/run.sh RUNS [TARGET ...]    e.g. RUNS=100000 for the long runs
 # New inputs that add coverage go to build-fuzz/corpus/TARGET (merge them into the committed
-# corpus with -merge=1 when they matter); a crash stops with its input in build-fuzz/.
+# corpus with -merge=1 when they matter); a crash stops with its input in build-fuzz/ and
+# the whole output in build-fuzz/fuzz_TARGET.log.
 # Exits non-zero when any harness finds a crash.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -13,8 +14,10 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(scene units urdf stl bed study)
 
-cmake -S . -B build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DTILTH_FUZZ=ON \
-  -DTILTH_BUILD_TESTS=OFF -DTILTH_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo > /dev/null
+# Why -O1 with line tables: half the build time of -O2 -g, and crash traces keep their lines.
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DTILTH_FUZZ=ON \
+  -DTILTH_BUILD_TESTS=OFF -DTILTH_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS=-Wno-pass-failed > /dev/null
 cmake --build build-fuzz -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") > /dev/null
 
 seeds=build-fuzz/seeds
@@ -36,10 +39,14 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t: $runs runs"
   # Why -rss_limit_mb 4096: assimp and urdfdom allocate freely on odd input; a real leak or
   # blow-up still shows.
-  if ! (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 "./tools/fuzz/fuzz_$t" -runs="$runs" \
+  log="build-fuzz/fuzz_$t.log"
+  if (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 "./tools/fuzz/fuzz_$t" -runs="$runs" \
         -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \
-        "corpus/$t" "../tools/fuzz/corpus/$t" "seeds/$t" 2>&1 | tail -n 25); then
+        "corpus/$t" "../tools/fuzz/corpus/$t" "seeds/$t" > "fuzz_$t.log" 2>&1); then
+    grep -E "INITED|DONE|stat::(number_of_executed_units|new_units_added)" "$log"
+  else
     status=1
+    grep -E "INITED|ERROR|SUMMARY|Test unit written|not an InputError|escaped" "$log" || tail -n 20 "$log"
   fi
 done
 exit $status

@@ -11,8 +11,6 @@
 namespace tilth::dem {
 namespace {
 
-constexpr std::uint32_t kNone = TriangleMesh::kNone;
-
 std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
   while (parent[i] != i) {
     parent[i] = parent[parent[i]];
