@@ -56,7 +56,11 @@ std::string Page::chart(Chart c) {
   j["y_label"] = c.y_label;
   j["x"] = numbers(c.x);
   post::Json series = post::Json::array();
-  for (const ChartSeries& s : c.series) {
+  for (ChartSeries& s : c.series) {
+    // A log scale has no place for zero or below: those points become gaps.
+    if (c.log_y)
+      for (double& y : s.y)
+        if (!(y > 0.0)) y = std::nan("");
     post::Json sj = post::Json::object();
     sj["label"] = s.label;
     sj["y"] = numbers(s.y);

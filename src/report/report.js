@@ -27,8 +27,10 @@
   };
 
   // Three significant figures whatever the scale (a loop gap of 1e-5 m is not "0").
-  const tickLabel = (v) => (v === 0 ? '0' : Math.abs(v) >= 1e-3 && Math.abs(v) < 1e5
-    ? String(Number(v.toPrecision(3))) : v.toExponential(1));
+  // uPlot passes null for the ticks it leaves unlabelled (log scales).
+  const tickLabel = (v) => (v === null || v === undefined ? '' : v === 0 ? '0'
+    : Math.abs(v) >= 1e-3 && Math.abs(v) < 1e5 ? String(Number(v.toPrecision(3)))
+    : v.toExponential(1));
 
   let drawn = 0;
   for (const c of data.charts) {

@@ -81,6 +81,32 @@ columns = open(os.path.join(run, 'log.csv')).readline().strip().split(',')
 # One chart per signal; crank.torque, hitch.draft and hitch.vertical against the crank angle.
 look_at(page, len(columns) - 1 + 3, 'run')
 
+# A bed prepared in the run: its settling curve (log scale) and the density of each cube.
+bed_scene = os.path.join(work, 'bed.yaml')
+with open(bed_scene, 'w') as f:
+    f.write("""tilth: 1
+time: {end: 0.02 s}
+bed:
+  dt: 1.25e-4 s
+  materials:
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+  bin: {size: [0.16 m, 0.12 m, 0.2 m], material: steel}
+  fill: {material: soil, radius: 10 mm, height: 0.08 m, cube: 40 mm, bulk_density: 1353 kg/m^3,
+         settle: {max_time: 0.05 s}}
+  file: bed.tbed
+output: {log_every: 1 ms}
+""")
+bed_run = os.path.join(work, 'bed_run')
+subprocess.run([tilth, 'run', bed_scene, '--set', 'output.report=true', '--out', bed_run],
+               check=True, capture_output=True)
+bed_columns = open(os.path.join(bed_run, 'log.csv')).readline().strip().split(',')
+# One chart per signal, the settling curve, the cubes' densities.
+look_at(os.path.join(bed_run, 'report.html'), len(bed_columns) - 1 + 2, 'bed')
+
 # A study of two runs: its table, error-against-cost and response plots.
 study = os.path.join(work, 'study.yaml')
 with open(study, 'w') as f:
