@@ -186,7 +186,8 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
 
 bool saved_bed_usable(const model::BedModel& bed) {
   const std::string& file = bed.spec.file;
-  if (file.empty() || !std::filesystem::exists(file)) return false;
+  std::error_code ec;  // an unreadable or over-long name is no usable file
+  if (file.empty() || !std::filesystem::exists(file, ec)) return false;
   return !(bed.spec.fill || bed.spec.tube) || read_text(file + ".recipe") == bed.recipe;
 }
 
@@ -227,7 +228,8 @@ std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, B
                                        const std::function<void(const std::string&)>& progress) {
   const std::string& file = bed.spec.file;
   const std::string recipe_file = file + ".recipe";
-  if (!force && !file.empty() && std::filesystem::exists(file)) {
+  std::error_code ec;
+  if (!force && !file.empty() && std::filesystem::exists(file, ec)) {
     // A bed without a fill is whatever the file holds; one with a fill must match its recipe.
     if (saved_bed_usable(bed)) {
       auto t0 = std::chrono::steady_clock::now();

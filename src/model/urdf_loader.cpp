@@ -118,7 +118,8 @@ std::string resolve_mesh_path(const std::string& filename, const fs::path& urdf_
              fs::absolute(urdf_dir.empty() ? fs::path(".") : urdf_dir).lexically_normal();
          !dir.empty(); dir = dir.parent_path()) {
       if (dir.filename() == pkg) return (dir / sub).lexically_normal().string();
-      if (fs::is_directory(dir / pkg)) return (dir / pkg / sub).lexically_normal().string();
+      std::error_code ec;  // a name past the system's limit is no folder, not an exception
+      if (fs::is_directory(dir / pkg, ec)) return (dir / pkg / sub).lexically_normal().string();
       if (dir == dir.parent_path()) break;
     }
     throw InputError(where, fmt::format("mesh '{}': no folder named '{}' above '{}'", filename, pkg,

@@ -239,7 +239,10 @@ StudyFile load_study(const std::string& path) {
   s.scene = (std::filesystem::path(doc.folder()) / scalar(doc, scene, "scene", "a scene file"))
                 .lexically_normal()
                 .string();
-  if (!std::filesystem::exists(s.scene))
+  // The non-throwing form: a name past the system's limit is "no such file", not an error
+  // escaping the reader (found by fuzz_study).
+  std::error_code missing;
+  if (!std::filesystem::is_regular_file(s.scene, missing))
     throw InputError(s.scene_where, fmt::format("scene: no such file '{}'", s.scene));
 
   if (root["design"]) read_design(doc, root["design"], s);
