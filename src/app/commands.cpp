@@ -11,13 +11,16 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "app/progress.h"
 #include "app/summary.h"
 #include "app/version.h"
+#include "core/byte_io.h"
 #include "couple/bed_source.h"
+#include "couple/checkpoint.h"
 #include "couple/log_columns.h"
 #include "couple/simulation.h"
 #include "dem/bed/bed.h"
@@ -385,21 +388,19 @@ void write_report_of(const std::string& out) {
   }
 }
 
-}  // namespace
+// A run about to step: fresh (bed prepared or loaded) or resumed from a checkpoint.
+struct StartedRun {
+  fs::path out;
+  std::unique_ptr<couple::Simulation> sim;
+  couple::CheckpointInfo info;  // for the Checkpointer
+  double wall_before = 0.0;     // s of stepping in the runs this one continues
+};
 
-int run_command(const RunOptions& opt) {
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  model::Model m = load(opt);
-  fs::path out = opt.out.empty() ? fs::path("out") / m.scene.name : fs::path(opt.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec)
-    throw InputError({"--out " + out.string(), 0, 0},
-                     fmt::format("cannot create folder: {}", ec.message()));
-
-  Summary summary(m, (out / "summary.json").string());
-  summary.write("running");
-  std::unique_ptr<couple::Simulation> sim_ptr;
+StartedRun start_fresh(const model::Model& m, Summary& summary, fs::path out) {
+  StartedRun r;
+  r.out = std::move(out);
+  r.info.version = kVersion;
+  r.info.fingerprint = couple::scene_fingerprint(m);
   try {
     std::unique_ptr<dem::State> bed;
     if (m.bed) {
@@ -409,43 +410,155 @@ int run_command(const RunOptions& opt) {
         if (tty) fmt::print(stderr, "{}\n", line);
       });
       summary.set_bed(report);
+      r.info.has_bed_report = true;
+      r.info.bed = report;
     }
-    sim_ptr = std::make_unique<couple::Simulation>(m, out.string(), std::move(bed));
+    r.sim = std::make_unique<couple::Simulation>(m, r.out.string(), std::move(bed));
   } catch (const std::exception& e) {
     // E.g. no OpenGL context for the frames, or a bed that cannot settle: say so there too.
     summary.write("failed", e.what());
     throw;
   }
-  couple::Simulation& sim = *sim_ptr;
+  return r;
+}
+
+// --resume OUT: the latest checkpoint that reads back whole, refused when the scene (or
+// tilth) changed since, with what changed.
+StartedRun start_resumed(const RunOptions& opt, const model::Model& m, const couple::Checkpoint& ck,
+                         Summary& summary) {
+  StartedRun r;
+  r.out = opt.resume;
+  r.info = ck.info;
+  r.wall_before = ck.info.wall_s;
+  if (ck.info.has_bed_report) summary.set_bed(ck.info.bed);
+  summary.set_resumed(ck.path, ck.info.time);
+  summary.write("running");
+  ByteReader in(ck.payload, ck.path, "checkpoint");
+  in.seek(ck.state_at);
+  r.sim = std::make_unique<couple::Simulation>(m, r.out.string(), in);
+  if (!in.at_end()) in.fail("holds more state than this scene reads");
+  r.sim->add_wall_by_part(ck.info.wall_by_part);
+  std::cerr << fmt::format("tilth: resuming {} from {} (t = {:g} s, step {})\n", m.scene.name,
+                           ck.path, ck.info.time, ck.info.steps);
+  return r;
+}
+
+// Refuses a checkpoint made by another tilth or from a scene that differs (exit 2).
+void check_resumable(const RunOptions& opt, const model::Model& m, const couple::Checkpoint& ck) {
+  if (ck.info.version != kVersion)
+    throw InputError({ck.path}, fmt::format("this checkpoint was written by tilth {}, this is "
+                                            "tilth {}: a resume is bit for bit only with the "
+                                            "same build; run the scene again",
+                                            ck.info.version, kVersion));
+  const std::vector<std::string> changes =
+      couple::fingerprint_changes(ck.info.fingerprint, couple::scene_fingerprint(m));
+  if (changes.empty()) return;
+  std::string list;
+  for (std::size_t i = 0; i < changes.size() && i < 20; ++i) list += "\n  " + changes[i];
+  if (changes.size() > 20) list += fmt::format("\n  ... and {} more", changes.size() - 20);
+  throw InputError({opt.scene},
+                   fmt::format("the scene differs from the run in {} ({} change{}):{}\nresume "
+                               "with the scene and --set values it was started with (only "
+                               "--end and output.checkpoint_every may change), or start a new "
+                               "run",
+                               opt.resume, changes.size(), changes.size() == 1 ? "" : "s", list));
+}
+
+}  // namespace
+
+int run_command(const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  model::Model m = load(opt);
+  fs::path out = opt.resume.empty()
+                     ? (opt.out.empty() ? fs::path("out") / m.scene.name : fs::path(opt.out))
+                     : fs::path(opt.resume);
+  if (!opt.resume.empty() && !opt.out.empty() && fs::path(opt.out) != out)
+    throw InputError({"--out " + opt.out, 0, 0},
+                     "--resume continues in its own folder; leave --out out");
+  std::optional<couple::Checkpoint> checkpoint;
+  if (!opt.resume.empty()) {
+    std::vector<std::string> skipped;
+    checkpoint = couple::read_latest_checkpoint(opt.resume, skipped);
+    for (const std::string& s : skipped)
+      std::cerr << fmt::format("tilth: warning: skipped a checkpoint that does not read back: {}\n",
+                               s);
+    check_resumable(opt, m, *checkpoint);
+    if (checkpoint->info.time + 0.5 * m.base_dt() >= m.scene.time.end) {
+      std::cerr << fmt::format(
+          "tilth: the run in {} is complete (t = {:g} s, time.end {:g} s): nothing to "
+          "resume; --end T continues it to T\n",
+          opt.resume, checkpoint->info.time, m.scene.time.end);
+      return kExitOk;
+    }
+  } else {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec)
+      throw InputError({"--out " + out.string(), 0, 0},
+                       fmt::format("cannot create folder: {}", ec.message()));
+  }
+
+  Summary summary(m, (out / "summary.json").string());
+  StartedRun run;
+  if (checkpoint) {
+    run = start_resumed(opt, m, *checkpoint, summary);
+    checkpoint.reset();  // its payload is in the simulation now
+  } else {
+    summary.write("running");
+    run = start_fresh(m, summary, out);
+  }
+  couple::Simulation& sim = *run.sim;
   Progress progress(m.scene.time.end, isatty(STDERR_FILENO) != 0);
   sim.on_row = [&](const std::vector<double>& row) { progress.update(row[0]); };
   auto t0 = Clock::now();
+  const double wall_before = run.wall_before;
+  auto wall_now = [&] { return wall_before + seconds_since(t0); };
+  couple::Checkpointer checkpoints(m, out.string(), run.info);
+  sim.on_boundary = [&] { checkpoints.maybe_write(sim, wall_now()); };
   StopOnSignals stop_on_signals;
   sim.stop_requested = [] { return g_stop_signal != 0; };
   try {
     sim.advance(m.scene.time.end);
   } catch (const std::exception& e) {
     progress.finish();
-    summary.set_run(sim, seconds_since(t0));
+    summary.set_run(sim, wall_now());
     summary.write("failed", e.what());
     // DESIGN: a numerical failure leaves a last snapshot for inspection (tilth render).
-    if (std::string snap = sim.write_snapshot("failure"); !snap.empty())
-      std::cerr << fmt::format("tilth: the bed at the failure is in {}\n", snap);
+    // (not when the disk is full: it would fail the same way)
+    if (!dynamic_cast<const OutputError*>(&e))
+      if (std::string snap = sim.write_snapshot("failure"); !snap.empty())
+        std::cerr << fmt::format("tilth: the bed at the failure is in {}\n", snap);
     if (m.scene.output.report) write_report_of(out.string());
     std::cerr << fmt::format("tilth: outputs so far are in {}/\n", out.string());
     throw;
   }
   progress.finish();
-  summary.set_run(sim, seconds_since(t0));
+  // The end state, checkpointed (a stop, or a run to go on with --end) when it can be.
+  std::string last;
+  std::optional<std::uint64_t> hash;  // none: the run ended inside a coupling interval
+  if (sim.at_boundary()) {
+    if (sim.interrupted() ? m.scene.output.checkpoint_every != 0.0
+                          : checkpoints.final_due(wall_now())) {
+      last = checkpoints.write(sim, wall_now());
+      hash = checkpoints.last_hash();
+    } else {
+      hash = couple::state_hash(sim);
+    }
+  }
+  summary.set_checkpoint(last, hash, checkpoints.written(), checkpoints.write_seconds());
+  summary.set_run(sim, wall_now());
   if (sim.interrupted()) {
     // Everything so far is kept: log rows, frames, series; the summary says where it stopped.
     const int sig = g_stop_signal;
-    summary.write("interrupted",
-                  fmt::format("stopped by {} at t = {:g} s of {:g} s",
-                              sig == SIGINT ? "SIGINT" : "SIGTERM", sim.time(), m.scene.time.end));
+    const char* name = sig == SIGINT ? "SIGINT" : "SIGTERM";
+    summary.write("interrupted", fmt::format("stopped by {} at t = {:g} s of {:g} s", name,
+                                             sim.time(), m.scene.time.end));
     if (m.scene.output.report) write_report_of(out.string());
     std::cerr << fmt::format("tilth: stopped by {} at t = {:g} s; outputs so far are in {}/\n",
-                             sig == SIGINT ? "SIGINT" : "SIGTERM", sim.time(), out.string());
+                             name, sim.time(), out.string());
+    if (!last.empty())
+      std::cerr << fmt::format("tilth: continue with: tilth run {} --resume {}\n", opt.scene,
+                               out.string());
     return 128 + sig;
   }
   summary.write("complete");

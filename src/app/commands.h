@@ -14,7 +14,8 @@ struct RunOptions {
   std::string out;    // empty: out/<scene name>
   double end = -1.0;  // s; < 0: the scene's time.end
   std::vector<scene::Override> overrides;
-  int threads = 0;  // 0: all cores
+  int threads = 0;     // 0: all cores
+  std::string resume;  // a run's output folder to continue from its latest checkpoint
 };
 
 // tilth render STATE_FILE -o image.png [--camera] [--color] [--slab] [--width] [--height]

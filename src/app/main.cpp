@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
   CLI::App* run = cli.add_subcommand("run", "run a scene, writing log.csv and summary.json");
   add_scene_options(run);
   run->add_option("--out", opt.out, "output folder (default out/<scene name>)");
+  run->add_option("--resume", opt.resume,
+                  "continue the run in this output folder from its latest checkpoint (the same "
+                  "scene and --set; --end may go further)");
   run->add_option("--end", opt.end, "simulated time to stop at, s (default: the scene's time.end)")
       ->check(positive_seconds);
   run->add_option("--threads", opt.threads, kThreadsHelp)->check(thread_count);
@@ -124,6 +127,9 @@ int main(int argc, char** argv) {
   } catch (const NumericalError& e) {
     std::cerr << "tilth: " << e.what() << '\n';
     return kExitNumerical;
+  } catch (const OutputError& e) {
+    std::cerr << "tilth: error: " << e.what() << '\n';
+    return kExitOutput;
   } catch (const std::exception& e) {
     std::cerr << "tilth: error: " << e.what() << '\n';
     return 1;

@@ -223,6 +223,23 @@ void Summary::set_bed(const couple::BedReport& r) {
   json_["bed"] = b;
 }
 
+void Summary::set_checkpoint(const std::string& path, std::optional<std::uint64_t> state_hash,
+                             int written, double write_seconds) {
+  // A string: JSON numbers lose 64-bit integers.
+  json_["run"]["state_hash"] =
+      state_hash ? post::Json(fmt::format("{:016x}", *state_hash)) : post::Json();
+  json_["run"]["checkpoint"] = path.empty() ? post::Json() : post::Json(path);
+  json_["run"]["checkpoints_written"] = written;
+  json_["run"]["checkpoint_write_s"] = write_seconds;
+}
+
+void Summary::set_resumed(const std::string& path, double time) {
+  post::Json r = post::Json::object();
+  r["checkpoint"] = path;
+  r["time_s"] = time;
+  json_["run"]["resumed_from"] = r;
+}
+
 void Summary::write(const std::string& status, const std::string& message) {
   json_["status"] = status;
   if (!message.empty()) json_["message"] = message;

@@ -2,6 +2,8 @@
 // (status, steps, simulated and wall time) and the statistics of the logged signals.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,12 @@ class Summary {
   Summary(const model::Model& model, std::string path);
   void set_run(const couple::Simulation& sim, double wall_seconds);
   void set_bed(const couple::BedReport& report);
+  // The run's last checkpoint (empty path: none written) and the state hash at the end
+  // (none: the run ended inside a coupling interval, where no state is saved).
+  void set_checkpoint(const std::string& path, std::optional<std::uint64_t> state_hash, int written,
+                      double write_seconds);
+  // A resumed run: the checkpoint it continued from and that checkpoint's time.
+  void set_resumed(const std::string& path, double time);
   // Rewrites the file atomically with `status` ("running", "complete", "failed").
   void write(const std::string& status, const std::string& message = "");
   // What the run should be read with (summary.json `warnings`), also for stderr.

@@ -19,4 +19,7 @@ NumericalError::NumericalError(double time, const std::string& message)
     : std::runtime_error(fmt::format("numerical failure at t = {:.6g} s: {}", time, message)),
       time_(time) {}
 
+OutputError::OutputError(const std::string& path, const std::string& reason)
+    : std::runtime_error(fmt::format("cannot write '{}': {}", path, reason)), path_(path) {}
+
 }  // namespace tilth

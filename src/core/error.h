@@ -1,5 +1,6 @@
 // The three error channels of DESIGN.md: bad input (exit 2, with file:line:column),
-// numerical failure (exit 3, with time and cause); programming errors are assertions.
+// numerical failure (exit 3, with time and cause); outputs that cannot be written (exit 4,
+// with the path and the system's reason); programming errors are assertions.
 #pragma once
 
 #include <stdexcept>
@@ -8,7 +9,7 @@
 namespace tilth {
 
 // Exit codes of the tilth program, shared by every subcommand.
-enum ExitCode : int { kExitOk = 0, kExitBadInput = 2, kExitNumerical = 3 };
+enum ExitCode : int { kExitOk = 0, kExitBadInput = 2, kExitNumerical = 3, kExitOutput = 4 };
 
 // A place in an input file; line and column are 1-based, 0 when unknown.
 struct SourceLocation {
@@ -40,6 +41,17 @@ class NumericalError : public std::runtime_error {
 
  private:
   double time_;
+};
+
+// An output that cannot be written (a full disk, a folder that cannot be written): the run
+// stops with the path and the system's reason; what was written before stays valid.
+class OutputError : public std::runtime_error {
+ public:
+  OutputError(const std::string& path, const std::string& reason);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
 };
 
 }  // namespace tilth

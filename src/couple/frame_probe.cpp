@@ -164,4 +164,14 @@ void FrameProbe::write(const mbd::Multibody* machine, const dem::State* bed, dou
   ++written_;
 }
 
+void FrameProbe::write_state(ByteWriter& out) const {
+  out.put(written_);
+  colouring_.layers().write_state(out);
+}
+
+void FrameProbe::read_state(ByteReader& in) {
+  written_ = in.get<int>();
+  colouring_.layers().read_state(in);
+}
+
 }  // namespace tilth::couple

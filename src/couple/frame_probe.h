@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "couple/particle_fields.h"
 #include "dem/bonds/bonds.h"
 #include "dem/state.h"
@@ -27,6 +28,8 @@ class ParticleColouring {
                         const std::vector<std::string>& material_names,
                         const dem::Bonds* bonds = nullptr,
                         const std::vector<std::string>& template_names = {});
+  StartLayers& layers() { return layers_; }
+  const StartLayers& layers() const { return layers_; }
 
  private:
   std::vector<double> scalar_;
@@ -40,6 +43,9 @@ class FrameProbe {
   void write(const mbd::Multibody* machine, const dem::State* bed, double time, long index,
              const dem::Bonds* bonds = nullptr);
   int written() const { return written_; }
+  // Checkpoints: frames written so far and the start heights of the colouring.
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
  private:
   render::Frame build(const mbd::Multibody* machine, const dem::State* bed, double time,

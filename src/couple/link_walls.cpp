@@ -1,6 +1,9 @@
 #include "couple/link_walls.h"
 
+#include "dem/state_io.h"
+
 #include <cstdint>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -104,6 +107,25 @@ void LinkWalls::apply(mbd::Multibody& machine) {
     machine.add_link_wrench(links_[i], last_[i].force, last_[i].torque);
     sum_[i] = {};
   }
+  steps_in_interval_ = 0;
+}
+
+void LinkWalls::write_state(ByteWriter& out) const {
+  if (steps_in_interval_ != 0) throw std::logic_error("checkpoint inside a coupling interval");
+  dem::write_mesh_walls(out, walls_);
+  for (const dem::Wrench& w : last_)
+    for (const Vec3* v : {&w.force, &w.torque})
+      for (int k = 0; k < 3; ++k) out.put((*v)[k]);
+  for (int k = 0; k < 3; ++k) out.put(impulse_[k]);
+}
+
+void LinkWalls::read_state(ByteReader& in, const dem::State& bed) {
+  dem::read_mesh_walls(in, walls_, bed);
+  for (dem::Wrench& w : last_)
+    for (Vec3* v : {&w.force, &w.torque})
+      for (int k = 0; k < 3; ++k) (*v)[k] = in.get<double>();
+  for (int k = 0; k < 3; ++k) impulse_[k] = in.get<double>();
+  for (dem::Wrench& s : sum_) s = {};
   steps_in_interval_ = 0;
 }
 

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/byte_io.h"
 #include "dem/mesh/mesh_walls.h"
 #include "mbd/multibody.h"
 #include "model/model.h"
@@ -42,6 +43,10 @@ class LinkWalls {
   // Impulse (N s) and angular impulse about the world origin (N m s) the walls received
   // from the particles since the start: the conservation tests compare it with the bed's.
   Vec3 impulse() const { return impulse_; }
+  // Checkpoints, taken between coupling intervals: the walls' contact history and poses,
+  // the last averaged wrenches, the impulse so far.
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in, const dem::State& bed);
 
  private:
   const model::Model& model_;

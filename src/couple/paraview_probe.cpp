@@ -138,4 +138,18 @@ void ParaviewProbe::write_state(const dem::State* bed, const post::VtpPolyData& 
   post::write_paraview_state(folder_, lo, hi);
 }
 
+void ParaviewProbe::write_state(ByteWriter& out) const {
+  out.put(written_);
+  layers_.write_state(out);
+  particles_.write_state(out);
+  machine_.write_state(out);
+}
+
+void ParaviewProbe::read_state(ByteReader& in) {
+  written_ = in.get<int>();
+  layers_.read_state(in);
+  particles_.read_state(in);
+  machine_.read_state(in);
+}
+
 }  // namespace tilth::couple

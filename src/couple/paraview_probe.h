@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "couple/particle_fields.h"
 #include "dem/bonds/bonds.h"
 #include "dem/state.h"
@@ -41,6 +42,9 @@ class ParaviewProbe {
   void write(const mbd::Multibody* machine, const dem::State* bed, double time, long index,
              const dem::Bonds* bonds = nullptr);
   int written() const { return written_; }
+  // Checkpoints: entries written so far and the start heights; reading rewrites the .pvd.
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
  private:
   // tilth.pvsm, after the first entries (with an empty series for a part the scene lacks).

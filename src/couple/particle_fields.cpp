@@ -50,4 +50,14 @@ std::vector<std::int32_t> bond_counts(const dem::State& bed, const dem::Bonds* b
   return count;
 }
 
+void StartLayers::write_state(ByteWriter& out) const {
+  out.put_vector(start_z_);
+  out.put(start_surface_);
+}
+
+void StartLayers::read_state(ByteReader& in) {
+  in.get_vector(start_z_);
+  start_surface_ = in.get<double>();
+}
+
 }  // namespace tilth::couple

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "dem/bonds/bonds.h"
 #include "dem/state.h"
 
@@ -20,6 +21,9 @@ class StartLayers {
   // later calls keep those heights (particles added since count as at the surface).
   void remember(const dem::State& bed);
   int layer(const dem::State& bed, std::size_t i) const;
+  // Checkpoints: the remembered heights (none yet: empty).
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
  private:
   std::vector<double> start_z_;  // m, by particle id

@@ -14,6 +14,7 @@
 #include "dem/bonds/bond_timestep.h"
 #include "dem/liquid/liquid.h"
 #include "dem/liquid/liquid_parts.h"
+#include "dem/state_io.h"
 #include "dem/step.h"
 
 namespace tilth::couple {
@@ -58,37 +59,108 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
     : model_(model), bed_(std::move(bed)) {
   if (model.bed && !bed_) throw std::logic_error("a scene with a bed needs its settled state");
   if (bed_) surface0_ = surface_height(*bed_);
+  set_up(out_dir, false, 0);
+}
+
+Simulation::Simulation(const model::Model& model, const std::string& out_dir, ByteReader& in)
+    : model_(model) {
+  surface0_ = in.get<double>();
+  const auto log_bytes = in.get<std::uint64_t>();
+  if ((in.get<std::uint8_t>() != 0) != static_cast<bool>(model.bed))
+    in.fail(model.bed ? "holds no bed, and the scene has one"
+                      : "holds a bed, and the scene has none");
+  if (model.bed) {
+    bed_ = std::make_unique<dem::State>();
+    dem::read_state(in, *bed_);
+  }
+  set_up(out_dir, true, log_bytes);
+  steps_ = static_cast<long>(in.get<std::int64_t>());
+  bonds_formed_ = in.get<std::uint8_t>() != 0;
+  if (bonds_) dem::read_bonds(in, *bonds_, *bed_);
+  if (mbd_) mbd_->read_state(in);
+  if (walls_) walls_->read_state(in, *bed_);
+  if (sources_) sources_->read_state(in);
+  in.get_vector(stats_);
+  if (stats_.size() != columns_.size()) in.fail("holds statistics for other log columns");
+  in.get_vector(window_);
+  if (window_.size() % columns_.size() != 0)
+    in.fail("holds a statistics window of the wrong width");
+  if (clearance_) clearance_->read_state(in);
+  for (long* next :
+       {&next_log_step_, &next_snapshot_step_, &next_frame_step_, &next_paraview_step_})
+    *next = static_cast<long>(in.get<std::int64_t>());
+  if (frames_) frames_->read_state(in);
+  if (paraview_) paraview_->read_state(in);
+  if (!at_boundary()) in.fail("was not written between coupling intervals");
+}
+
+void Simulation::write_state(ByteWriter& out) const {
+  out.put(surface0_);
+  out.put(static_cast<std::uint64_t>(log_ ? log_->bytes() : 0));
+  out.put(static_cast<std::uint8_t>(bed_ != nullptr));
+  if (bed_) dem::write_state(out, *bed_);
+  out.put(static_cast<std::int64_t>(steps_));
+  out.put(static_cast<std::uint8_t>(bonds_formed_));
+  if (bonds_) dem::write_bonds(out, *bonds_);
+  if (mbd_) mbd_->write_state(out);
+  if (walls_) walls_->write_state(out);
+  if (sources_) sources_->write_state(out);
+  out.put_vector(stats_);
+  out.put_vector(window_);
+  if (clearance_) clearance_->write_state(out);
+  for (long next : {next_log_step_, next_snapshot_step_, next_frame_step_, next_paraview_step_})
+    out.put(static_cast<std::int64_t>(next));
+  if (frames_) frames_->write_state(out);
+  if (paraview_) paraview_->write_state(out);
+}
+
+void Simulation::add_wall_by_part(const WallByPart& before) {
+  wall_.bed += before.bed;
+  wall_.machine += before.machine;
+  wall_.sources += before.sources;
+  wall_.log += before.log;
+  wall_.frames += before.frames;
+  wall_.paraview += before.paraview;
+  wall_.snapshots += before.snapshots;
+}
+
+void Simulation::set_up(const std::string& out_dir, bool resume, std::uint64_t log_bytes) {
+  const model::Model& model = model_;
   // machine.height_from: surface places the machine from the bed's own surface.
   const bool from_surface = model.has_machine() && model.scene.machine->height_from_surface;
   if (model.has_machine())
     mbd_ = std::make_unique<mbd::Multibody>(model, from_surface ? surface0_ : 0.0);
   if (mbd_ && bed_ && !model.coupled.empty()) {
     walls_ = std::make_unique<LinkWalls>(model);
-    // SPEC: a part placed inside a settled bed traps particles and gives meaningless
-    // forces; it must enter from outside (or the bed be prepared around it).
-    walls_->begin_interval(*mbd_);
-    walls_->place(0.0);
-    for (std::size_t i = 0; i < walls_->count(); ++i)
-      if (std::size_t n = walls_->overlapping(i, *bed_); n > 0) {
-        const model::Link& link = model.machine.links[static_cast<std::size_t>(walls_->link(i))];
-        double top = 0.0;
-        for (std::size_t p = 0; p < bed_->n; ++p) top = std::max(top, bed_->z[p] + bed_->radius[p]);
-        throw InputError(
-            model.scene.machine->position_where,
-            fmt::format("link '{}' starts inside the bed ({} particles overlap it): a tool must "
-                        "enter the bed from outside. Start it above the surface (highest "
-                        "particle top at z = {:.4f} m) or outside the bin and let the hitch "
-                        "bring it in",
-                        link.name, n, top));
-      }
+    // A resumed run's parts are where the checkpoint put them, maybe deep in the soil.
+    if (!resume) {
+      // SPEC: a part placed inside a settled bed traps particles and gives meaningless
+      // forces; it must enter from outside (or the bed be prepared around it).
+      walls_->begin_interval(*mbd_);
+      walls_->place(0.0);
+      for (std::size_t i = 0; i < walls_->count(); ++i)
+        if (std::size_t n = walls_->overlapping(i, *bed_); n > 0) {
+          const model::Link& link = model.machine.links[static_cast<std::size_t>(walls_->link(i))];
+          double top = 0.0;
+          for (std::size_t p = 0; p < bed_->n; ++p)
+            top = std::max(top, bed_->z[p] + bed_->radius[p]);
+          throw InputError(
+              model.scene.machine->position_where,
+              fmt::format("link '{}' starts inside the bed ({} particles overlap it): a tool must "
+                          "enter the bed from outside. Start it above the surface (highest "
+                          "particle top at z = {:.4f} m) or outside the bin and let the hitch "
+                          "bring it in",
+                          link.name, n, top));
+        }
+    }
   }
   coupling_ = model.bed ? model.scene.time.coupling : 1;
   if (walls_) clearance_ = std::make_unique<WallClearance>(model, *walls_, surface0_);
   // The solids get their starting liquid content now (a settled bed file holds none).
-  if (bed_ && model.bed->dem->spec().liquid) dem::init_liquid(*model.bed->dem, *bed_);
+  if (bed_ && model.bed->dem->spec().liquid && !resume) dem::init_liquid(*model.bed->dem, *bed_);
   if (bed_ && model.bed->bonds) {
     bonds_ = std::make_unique<dem::Bonds>();
-    form_bonds_when_due();
+    if (!resume) form_bonds_when_due();
   }
 
   columns_ = log_columns(model);
@@ -96,7 +168,9 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
     auto s = std::make_unique<Sources>(model);
     if (!s->empty()) sources_ = std::move(s);
   }
-  if (!out_dir.empty()) log_ = std::make_unique<post::CsvLog>(out_dir + "/log.csv", columns_);
+  if (!out_dir.empty())
+    log_ = resume ? std::make_unique<post::CsvLog>(out_dir + "/log.csv", columns_, log_bytes)
+                  : std::make_unique<post::CsvLog>(out_dir + "/log.csv", columns_);
   stats_.resize(columns_.size());
   const double base = model.base_dt();
   // Why round: intervals are multiples of the step in practice; rounding avoids drift.
@@ -301,10 +375,14 @@ void Simulation::advance(double until) {
   const double dt = model_.base_dt();
   // The row at t = 0 shows the start state (efforts are zero before any step).
   if (steps_ == 0 && next_log_step_ == 0) probes();
+  bool stopping = false;
   while (time() + 0.5 * dt < until) {
     step();
     probes();
-    if (stop_requested && stop_requested()) {
+    if (at_boundary() && on_boundary) on_boundary();
+    stopping = stopping || (stop_requested && stop_requested());
+    // A stop waits for the end of the coupling interval, where the state can be saved.
+    if (stopping && at_boundary()) {
       interrupted_ = true;
       return;
     }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "couple/frame_probe.h"
 #include "couple/link_walls.h"
 #include "couple/paraview_probe.h"
@@ -49,10 +50,22 @@ class Simulation {
   // them, frames/ inside it. `bed`: the settled bed to start from (scenes with a bed).
   Simulation(const model::Model& model, const std::string& out_dir,
              std::unique_ptr<dem::State> bed = {});
+  // Continues the run a checkpoint's state records (write_state): log.csv in `out_dir` is
+  // cut to where it was then and continued, frames and series go on from there. Throws
+  // InputError when the record does not fit the scene.
+  Simulation(const model::Model& model, const std::string& out_dir, ByteReader& state);
   ~Simulation();
 
+  // Everything the run changes, for a checkpoint (wall times aside: they are not state).
+  // Only between coupling intervals (at_boundary()); advance() stops at one when asked to.
+  void write_state(ByteWriter& out) const;
+  bool at_boundary() const { return steps_ % coupling_ == 0; }
+  // Called after the probes at every step that ends a coupling interval (checkpoints).
+  std::function<void()> on_boundary;
+
   // Steps until the simulated time reaches `until` (s), or until `stop_requested` says so
-  // after a step (then interrupted() is true). Throws NumericalError.
+  // after a step (then interrupted() is true, after the steps to the end of the coupling
+  // interval, so that the state can be checkpointed). Throws NumericalError.
   void advance(double until);
   bool interrupted() const { return interrupted_; }
   // Asked after every step (a signal handler's flag); empty: never stop early.
@@ -81,6 +94,8 @@ class Simulation {
   int frames_written() const { return frames_ ? frames_->written() : 0; }
   int paraview_written() const { return paraview_ ? paraview_->written() : 0; }
   const WallByPart& wall_by_part() const { return wall_; }
+  // A resumed run's wall time adds to that of the runs before it.
+  void add_wall_by_part(const WallByPart& before);
   // Saves the bed as DIR/snapshots/NAME.tbed (readable by tilth render); "" when no bed or
   // no output folder. Used for the scene's snapshots and for a last look after a failure.
   std::string write_snapshot(const std::string& name) const;
@@ -88,6 +103,9 @@ class Simulation {
   std::function<void(const std::vector<double>&)> on_row;
 
  private:
+  // What both constructors do; `resume`: the state comes from a checkpoint (no first-start
+  // checks, bonds and liquid as saved, the log continued at log_bytes).
+  void set_up(const std::string& out_dir, bool resume, std::uint64_t log_bytes);
   void step();
   // One DEM step, with the bond pass after the contact forces when there are bonds.
   void dem_step(dem::MeshWalls* meshes);

@@ -105,4 +105,18 @@ void Sources::sample(std::vector<double>& row) const {
   for (const dem::Nozzle& n : nozzles_) add(n.tally());
 }
 
+void Sources::write_state(ByteWriter& out) const {
+  out.put(static_cast<std::uint64_t>(streams_.size()));
+  out.put(static_cast<std::uint64_t>(nozzles_.size()));
+  for (const dem::Stream& s : streams_) s.write_state(out);
+  for (const dem::Nozzle& n : nozzles_) n.write_state(out);
+}
+
+void Sources::read_state(ByteReader& in) {
+  if (in.get<std::uint64_t>() != streams_.size() || in.get<std::uint64_t>() != nozzles_.size())
+    in.fail("holds another number of streams or nozzles than the scene");
+  for (dem::Stream& s : streams_) s.read_state(in);
+  for (dem::Nozzle& n : nozzles_) n.read_state(in);
+}
+
 }  // namespace tilth::couple

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "couple/link_walls.h"
 #include "dem/bed/factory.h"
 #include "dem/state.h"
@@ -29,6 +30,9 @@ class Sources {
   // Log columns: SOURCE.made and SOURCE.mass per source, and their values now.
   std::vector<std::string> columns() const;
   void sample(std::vector<double>& row) const;
+  // Checkpoints: each stream's and nozzle's random stream, drawn radius and tally.
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
  private:
   std::size_t emit_nozzles(dem::State& bed, const mbd::Multibody& machine, double dt,

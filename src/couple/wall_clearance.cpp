@@ -2,6 +2,7 @@
 #include "couple/wall_clearance.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -94,6 +95,30 @@ std::vector<std::string> WallClearance::warnings() const {
                                     r.inside_margin / r.inside_depth, 1e3 * r.inside_depth)));
   }
   return w;
+}
+
+namespace {
+
+template <class R>
+auto record_figures(R& r) {
+  return std::array{&r.clearance,    &r.at,           &r.depth,
+                    &r.margin,       &r.first_inside, &r.inside_clearance,
+                    &r.inside_depth, &r.inside_margin};
+}
+
+}  // namespace
+
+void WallClearance::write_state(ByteWriter& out) const {
+  out.put(static_cast<std::uint64_t>(records_.size()));
+  for (const Record& r : records_)
+    for (const double* v : record_figures(r)) out.put(*v);
+}
+
+void WallClearance::read_state(ByteReader& in) {
+  if (in.get<std::uint64_t>() != records_.size())
+    in.fail("holds another number of wall clearance records than the scene");
+  for (Record& r : records_)
+    for (double* v : record_figures(r)) *v = in.get<double>();
 }
 
 }  // namespace tilth::couple

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "couple/link_walls.h"
 #include "model/model.h"
 
@@ -37,6 +38,9 @@ class WallClearance {
     double inside_clearance = 0.0, inside_depth = 0.0, inside_margin = 0.0;  // m, then
   };
   const std::vector<Record>& records() const { return records_; }
+  // Checkpoints: every record's figures (names and planes come from the scene).
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
   // One line per record that came inside its margin.
   std::vector<std::string> warnings() const;
 

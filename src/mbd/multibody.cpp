@@ -387,6 +387,42 @@ void Multibody::step() {
   }
 }
 
+void Multibody::write_state(ByteWriter& out) const {
+  const btMultiBody& mb = *impl_->body;
+  out.put(time_);
+  out.put(static_cast<std::int64_t>(steps_));
+  out.put_vector(drive_effort_);
+  out.put(hitch_draft_);
+  out.put(hitch_vertical_);
+  out.put(static_cast<std::uint64_t>(mb.getNumLinks()));
+  for (int l = 0; l < mb.getNumLinks(); ++l) {
+    out.put(mb.getJointPos(l));
+    out.put(mb.getJointVel(l));
+  }
+}
+
+void Multibody::read_state(ByteReader& in) {
+  Impl& I = *impl_;
+  btMultiBody& mb = *I.body;
+  time_ = in.get<double>();
+  steps_ = static_cast<long>(in.get<std::int64_t>());
+  in.get_vector(drive_effort_);
+  if (drive_effort_.size() != model_.drives.size())
+    in.fail("holds another number of drives than the scene");
+  hitch_draft_ = in.get<double>();
+  hitch_vertical_ = in.get<double>();
+  if (in.get<std::uint64_t>() != static_cast<std::uint64_t>(mb.getNumLinks()))
+    in.fail("holds another number of machine links than the scene");
+  for (int l = 0; l < mb.getNumLinks(); ++l) {
+    const double q = in.get<double>(), qd = in.get<double>();
+    if (!std::isfinite(q) || !std::isfinite(qd)) in.fail("holds a non-finite joint state");
+    mb.setJointPos(l, q);
+    mb.setJointVel(l, qd);
+  }
+  mb.forwardKinematics(I.scratch_q, I.scratch_v);
+  mb.updateCollisionObjectWorldTransforms(I.scratch_q, I.scratch_v);
+}
+
 double Multibody::joint_position(int joint) const {
   return impl_->body->getJointPos(impl_->joint_link[joint]);
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "core/vec.h"
 #include "model/model.h"
 
@@ -50,6 +51,13 @@ class Multibody {
   double loop_gap(int loop) const;
 
   LinkState link_state(int link) const;  // indexed like model.machine.links
+
+  // Checkpoints: time, every joint's position and speed (the hitch's too) and the last
+  // step's efforts. Bullet keeps no other state between our steps for a machine without a
+  // ground plane (its joint motors and limits start each step from zero impulse); with
+  // one, the ground contacts' warm-start impulses are not restored (docs/reliability.md).
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
   // External load on a link for the next step only (world frame, at the centre of mass).
   void add_link_wrench(int link, const Vec3& force, const Vec3& torque);

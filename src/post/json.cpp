@@ -10,6 +10,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "core/byte_io.h"
+
 namespace tilth::post {
 
 struct Json::Array {
@@ -146,15 +148,7 @@ Json yaml_to_json(const YAML::Node& node) {
 }
 
 void write_atomically(const std::string& path, const std::string& text) {
-  std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp));
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("cannot write '{}'", tmp));
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, {text}, false);
 }
 
 }  // namespace tilth::post

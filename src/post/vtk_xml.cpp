@@ -165,6 +165,27 @@ PvdCollection::PvdCollection(std::string path) : path_(std::move(path)) {}
 
 void PvdCollection::add(double time, const std::string& file) {
   entries_.push_back({time, file});
+  write();
+}
+
+void PvdCollection::write_state(ByteWriter& out) const {
+  out.put(static_cast<std::uint64_t>(entries_.size()));
+  for (const Entry& e : entries_) {
+    out.put(e.time);
+    out.put_string(e.file);
+  }
+}
+
+void PvdCollection::read_state(ByteReader& in) {
+  entries_.resize(in.get_count(1u << 30, "holds an impossible number of ParaView entries"));
+  for (Entry& e : entries_) {
+    e.time = in.get<double>();
+    e.file = in.get_string();
+  }
+  write();
+}
+
+void PvdCollection::write() const {
   std::string xml =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
+
 namespace tilth::post {
 
 // One named array of point or cell values: reals (Float64) or integers (Int32).
@@ -49,12 +51,17 @@ class PvdCollection {
   // `file`: relative to the collection's folder.
   void add(double time, const std::string& file);
   std::size_t size() const { return entries_.size(); }
+  // Checkpoints: the entries; reading them back rewrites the collection file (a killed run
+  // may have added entries past its last checkpoint).
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
  private:
   struct Entry {
     double time;
     std::string file;
   };
+  void write() const;  // the collection file, atomically
   std::string path_;
   std::vector<Entry> entries_;
 };

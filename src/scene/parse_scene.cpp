@@ -233,6 +233,15 @@ SceneSpec parse_scene(const Document& doc) {
     pv->finish();
   }
   s.output.report = out.boolean_or("report", false);
+  if (out.has("checkpoint_every")) {
+    const std::string text = out.string("checkpoint_every");
+    if (text == "auto")
+      s.output.checkpoint_every = OutputSpec::kCheckpointAuto;
+    else if (text == "none")
+      s.output.checkpoint_every = 0.0;
+    else
+      s.output.checkpoint_every = out.quantity("checkpoint_every", dim::kTime, Range::positive());
+  }
   out.finish();
   root.finish();
   if (s.machine && !s.bed && s.output.log_every < s.time.mbd_dt)

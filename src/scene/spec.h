@@ -169,6 +169,10 @@ struct OutputSpec {
   // at this interval (couple/paraview_probe.h).
   double paraview_every = 0.0;
   bool report = false;  // DIR/report.html at the end of the run (report/run_report.h)
+  // s of simulated time between checkpoints (DIR/checkpoints/, couple/checkpoint.h);
+  // kCheckpointAuto: as often as costs at most 2 % of the wall time; 0: none.
+  double checkpoint_every = -1.0;
+  static constexpr double kCheckpointAuto = -1.0;
 };
 
 struct SceneSpec {

@@ -12,3 +12,8 @@ tilth_add_test(app_signal_test signal_test.cpp)
 target_compile_definitions(app_signal_test PRIVATE TILTH_BIN="$<TARGET_FILE:tilth>")
 target_link_libraries(app_signal_test PRIVATE tilth_test_support yaml-cpp)
 add_dependencies(app_signal_test tilth)
+
+tilth_add_test(app_resume_test resume_test.cpp)
+target_compile_definitions(app_resume_test PRIVATE TILTH_BIN="$<TARGET_FILE:tilth>")
+target_link_libraries(app_resume_test PRIVATE tilth_test_support yaml-cpp)
+add_dependencies(app_resume_test tilth)

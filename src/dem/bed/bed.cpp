@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/byte_io.h"
 #include "core/error.h"
 #include "dem/random.h"
 #include "dem/step.h"
@@ -18,54 +19,6 @@ namespace tilth::dem {
 namespace {
 
 constexpr char kMagic[8] = {'T', 'I', 'L', 'T', 'H', 'B', 'E', 'D'};
-
-std::uint64_t fnv1a(const std::vector<char>& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-template <class T>
-void put(std::vector<char>& b, const T& v) {
-  const char* p = reinterpret_cast<const char*>(&v);
-  b.insert(b.end(), p, p + sizeof(T));
-}
-
-template <class T>
-void put_array(std::vector<char>& b, const std::vector<T>& v, std::size_t n) {
-  const char* p = reinterpret_cast<const char*>(v.data());
-  b.insert(b.end(), p, p + n * sizeof(T));
-}
-
-struct Reader {
-  const std::vector<char>& b;
-  std::size_t pos;
-  const std::string& path;
-  // Written so that a corrupt count cannot overflow past the check (found by fuzzing).
-  void need(std::size_t count, std::size_t each) {
-    if (count > (b.size() - pos) / each)
-      throw InputError({path}, "bed file is truncated (expected more data)");
-  }
-  template <class T>
-  T get() {
-    need(1, sizeof(T));
-    T v;
-    std::memcpy(&v, b.data() + pos, sizeof(T));
-    pos += sizeof(T);
-    return v;
-  }
-  template <class T>
-  void get_array(std::vector<T>& v, std::size_t n) {
-    need(n, sizeof(T));
-    v.resize(n);
-    // Through void*: Eigen vectors are plain doubles but not formally trivially assignable.
-    std::memcpy(static_cast<void*>(v.data()), b.data() + pos, n * sizeof(T));
-    pos += n * sizeof(T);
-  }
-};
 
 // Every clump's members are present and tagged with it, and every member's clump exists.
 void check_clumps(State& s, const std::string& path) {
@@ -190,89 +143,50 @@ void set_particle_density(State& s, double density) {
 }
 
 void save_bed(const State& s, const std::string& path) {
-  std::vector<char> b;
+  ByteWriter b;
   const std::size_t n = s.n;
-  put(b, static_cast<std::uint64_t>(n));
-  put(b, s.time);
-  put(b, s.next_id);
-  put_array(b, s.id, n);
-  put_array(b, s.material, n);
+  b.put(static_cast<std::uint64_t>(n));
+  b.put(s.time);
+  b.put(s.next_id);
+  b.put_array(s.id, n);
+  b.put_array(s.material, n);
   for (const auto* v :
        {&s.radius, &s.mass, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
-    put_array(b, *v, n);
+    b.put_array(*v, n);
   // Version 2: the optional fields follow, flagged (bit 0: liquid and liquid_initial;
   // version 3, bit 1: clumps).
   const bool wet = s.liquid.size() == n && n > 0;
   const bool clumped = s.body.size() == n && n > 0;
-  put(b, static_cast<std::uint32_t>((wet ? 1u : 0u) | (clumped ? 2u : 0u)));
+  b.put(static_cast<std::uint32_t>((wet ? 1u : 0u) | (clumped ? 2u : 0u)));
   if (wet) {
-    put_array(b, s.liquid, n);
-    put_array(b, s.liquid_initial, n);
-    put(b, s.removed_liquid);
+    b.put_array(s.liquid, n);
+    b.put_array(s.liquid_initial, n);
+    b.put(s.removed_liquid);
   }
   if (clumped) {
     const Clumps& c = s.clumps;
     const std::size_t nc = c.size();
-    put_array(b, s.body, n);
-    put(b, static_cast<std::uint64_t>(nc));
-    put(b, c.next_id);
-    put_array(b, c.id, nc);
-    put_array(b, c.templ, nc);
-    put_array(b, c.first, nc);
-    put_array(b, c.members, nc);
-    put_array(b, c.mass, nc);
-    for (const auto* v : {&c.x, &c.v, &c.L, &c.inertia}) put_array(b, *v, nc);
-    put_array(b, c.q, nc);
+    b.put_array(s.body, n);
+    b.put(static_cast<std::uint64_t>(nc));
+    b.put(c.next_id);
+    b.put_array(c.id, nc);
+    b.put_array(c.templ, nc);
+    b.put_array(c.first, nc);
+    b.put_array(c.members, nc);
+    b.put_array(c.mass, nc);
+    for (const auto* v : {&c.x, &c.v, &c.L, &c.inertia}) b.put_array(*v, nc);
+    b.put_array(c.q, nc);
   }
-  // Written under a temporary name and renamed: a killed save never leaves half a bed.
-  const std::string tmp = path + ".tmp";
-  std::ofstream out(tmp, std::ios::binary);
-  if (!out) throw InputError({path}, "cannot write bed file");
-  out.write(kMagic, sizeof(kMagic));
-  const std::uint32_t version = kBedFormatVersion;
-  out.write(reinterpret_cast<const char*>(&version), sizeof(version));
-  const std::uint64_t size = b.size();
-  out.write(reinterpret_cast<const char*>(&size), sizeof(size));
-  out.write(b.data(), static_cast<std::streamsize>(b.size()));
-  const std::uint64_t sum = fnv1a(b);
-  out.write(reinterpret_cast<const char*>(&sum), sizeof(sum));
-  out.close();
-  if (!out) throw InputError({path}, "writing bed file failed");
-  std::filesystem::rename(tmp, path);
+  // Atomic (temporary name and rename): a killed save never leaves half a bed.
+  write_framed_file(path, kMagic, kBedFormatVersion, b.bytes(), false);
 }
 
 State load_bed(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path}, "cannot open bed file");
-  char magic[8];
-  std::uint32_t version = 0;
-  std::uint64_t size = 0;
-  in.read(magic, sizeof(magic));
-  in.read(reinterpret_cast<char*>(&version), sizeof(version));
-  in.read(reinterpret_cast<char*>(&size), sizeof(size));
-  if (!in || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0)
-    throw InputError({path}, "not a tilth bed file (bad magic)");
-  if (version > kBedFormatVersion || version < 1)
-    throw InputError({path}, fmt::format("bed file format version {} is not supported "
-                                         "(this build reads version {}); prepare the bed again",
-                                         version, kBedFormatVersion));
-  // The header's size must fit in the file: a corrupt one would allocate that much first.
-  std::error_code ec;
-  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
-  const std::uint64_t after_header = sizeof(magic) + sizeof(version) + sizeof(size);
-  if (ec || file_size < after_header + sizeof(std::uint64_t) ||
-      size > file_size - after_header - sizeof(std::uint64_t))
-    throw InputError({path}, fmt::format("bed file is truncated or its header is corrupt (it "
-                                         "announces {} bytes)",
-                                         size));
-  std::vector<char> b(size);
-  in.read(b.data(), static_cast<std::streamsize>(size));
-  std::uint64_t sum = 0;
-  in.read(reinterpret_cast<char*>(&sum), sizeof(sum));
-  if (!in) throw InputError({path}, "bed file is truncated");
-  if (sum != fnv1a(b)) throw InputError({path}, "bed file checksum mismatch (corrupt file)");
+  const FramedFile file =
+      read_framed_file(path, kMagic, kBedFormatVersion, "bed file", "prepare the bed again");
+  const std::uint32_t version = file.version;
   State s;
-  Reader r{b, 0, path};
+  ByteReader r(file.payload, path, "bed file");
   const auto n = static_cast<std::size_t>(r.get<std::uint64_t>());
   s.time = r.get<double>();
   s.next_id = r.get<std::uint32_t>();
@@ -305,7 +219,7 @@ State load_bed(const std::string& path) {
       c.t.assign(nc, Vec3::Zero());
     }
   }
-  if (r.pos != b.size()) throw InputError({path}, "bed file has trailing data");
+  if (!r.at_end()) throw InputError({path}, "bed file has trailing data");
   s.n = n;
   s.inertia.resize(n);
   for (std::size_t i = 0; i < n; ++i) s.inertia[i] = 0.4 * s.mass[i] * s.radius[i] * s.radius[i];

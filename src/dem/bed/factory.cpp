@@ -225,4 +225,30 @@ std::size_t Nozzle::emit(State& s, const NozzlePose& pose, double dt) {
   return made;
 }
 
+void Stream::write_state(ByteWriter& out) const {
+  out.put(rng_.s);
+  out.put(next_radius_);
+  out.put(tally_);
+}
+
+void Stream::read_state(ByteReader& in) {
+  rng_.s = in.get<std::uint64_t>();
+  next_radius_ = in.get<double>();
+  tally_ = in.get<SourceTally>();
+}
+
+void Nozzle::write_state(ByteWriter& out) const {
+  out.put(rng_.s);
+  out.put(next_radius_);
+  out.put(owed_);
+  out.put(tally_);
+}
+
+void Nozzle::read_state(ByteReader& in) {
+  rng_.s = in.get<std::uint64_t>();
+  next_radius_ = in.get<double>();
+  owed_ = in.get<double>();
+  tally_ = in.get<SourceTally>();
+}
+
 }  // namespace tilth::dem

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/byte_io.h"
 #include "core/vec.h"
 #include "dem/model.h"
 #include "dem/random.h"
@@ -79,6 +80,9 @@ class Stream {
   std::size_t emit(State& state);
   const SourceTally& tally() const { return tally_; }
   const StreamSpec& spec() const { return spec_; }
+  // Checkpoints: the random stream, the radius drawn ahead and the tally.
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
  private:
   // Places one clump of the template (random orientation) where it touches nothing.
@@ -99,6 +103,9 @@ class Nozzle {
   std::size_t emit(State& state, const NozzlePose& pose, double dt);
   const SourceTally& tally() const { return tally_; }
   double owed() const { return owed_; }  // kg due so far (while open)
+  // Checkpoints: the random stream, the radius drawn ahead, what is owed and the tally.
+  void write_state(ByteWriter& out) const;
+  void read_state(ByteReader& in);
 
  private:
   NozzleSpec spec_;
