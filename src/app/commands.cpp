@@ -505,6 +505,7 @@ int run_command(const RunOptions& opt) {
     checkpoint.reset();  // its payload is in the simulation now
   } else {
     summary.write("running");
+    couple::remove_checkpoints(out.string());
     run = start_fresh(m, summary, out);
   }
   couple::Simulation& sim = *run.sim;
@@ -538,7 +539,7 @@ int run_command(const RunOptions& opt) {
   std::optional<std::uint64_t> hash;  // none: the run ended inside a coupling interval
   if (sim.at_boundary()) {
     if (sim.interrupted() ? m.scene.output.checkpoint_every != 0.0
-                          : checkpoints.final_due(wall_now())) {
+                          : checkpoints.final_due(sim, wall_now())) {
       last = checkpoints.write(sim, wall_now());
       hash = checkpoints.last_hash();
     } else {

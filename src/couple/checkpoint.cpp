@@ -176,6 +176,13 @@ std::vector<std::string> list_checkpoints(const std::string& out_dir) {
   return names;
 }
 
+void remove_checkpoints(const std::string& out_dir) {
+  std::error_code ec;
+  for (const std::string& path : list_checkpoints(out_dir)) fs::remove(path, ec);
+  for (const fs::directory_entry& e : fs::directory_iterator(checkpoint_folder(out_dir), ec))
+    if (e.path().extension() == ".tmp") fs::remove(e.path(), ec);
+}
+
 Checkpoint read_checkpoint(const std::string& path) {
   Checkpoint c;
   c.path = path;
@@ -221,7 +228,7 @@ Checkpointer::Checkpointer(const model::Model& model, std::string out_dir, Check
       folder_(checkpoint_folder(out_dir)),
       info_(std::move(info)),
       every_(model.scene.output.checkpoint_every) {
-  last_wall_ = info_.wall_s;
+  wall_start_ = info_.wall_s;
   if (every_ > 0.0) next_time_ = (std::floor(info_.time / every_ + 1e-9) + 1.0) * every_;
 }
 
@@ -231,10 +238,23 @@ void Checkpointer::maybe_write(const Simulation& sim, double wall_s) {
     const double half_step = 0.5 * model_.base_dt();
     if (sim.time() + half_step < next_time_) return;
     while (next_time_ <= sim.time() + half_step) next_time_ += every_;
-  } else if (wall_s - last_wall_ < std::max(kAutoMinimum, 50.0 * last_cost_)) {
+  } else if (!auto_due(sim, wall_s)) {
     return;
   }
   write(sim, wall_s);
+}
+
+bool Checkpointer::auto_due(const Simulation& sim, double wall_s) const {
+  if (wall_s - wall_start_ < kAutoMinimum) return false;
+  // The first one's cost from its size: 200 B per particle, 28 per neighbour pair, 150 per
+  // bond (the full M1 bin: 176 MB in 2.2 to 2.4 s here, 75 MB/s, serialising, two checksums,
+  // writing and fsync); later ones from the last write, which learns a slower disk.
+  double bytes = 1e5;
+  if (sim.has_bed())
+    bytes += 200.0 * static_cast<double>(sim.bed().n) + 28.0 * static_cast<double>(sim.bed().nl.pairs);
+  if (sim.bonds()) bytes += 150.0 * static_cast<double>(sim.bonds()->size());
+  const double expected = written_ > 0 ? last_cost_ : bytes / 75e6;
+  return write_seconds_ + expected <= kAutoShare * (wall_s - wall_start_);
 }
 
 std::string Checkpointer::write(const Simulation& sim, double wall_s) {
@@ -261,7 +281,6 @@ std::string Checkpointer::write(const Simulation& sim, double wall_s) {
   ++written_;
   last_cost_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_seconds_ += last_cost_;
-  last_wall_ = wall_s;
   return path;
 }
 

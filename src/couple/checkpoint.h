@@ -47,6 +47,9 @@ struct Checkpoint {
 
 // "step_000000012345.tck" names in DIR/checkpoints, oldest first.
 std::vector<std::string> list_checkpoints(const std::string& out_dir);
+// Removes DIR/checkpoints' files: a new run in a folder makes an older run's checkpoints
+// meaningless (its log is rewritten), and a resume must never pick one of them up.
+void remove_checkpoints(const std::string& out_dir);
 // The newest checkpoint in DIR that reads back whole; a newer one that does not (killed
 // while being written is impossible, but a corrupt disk is not) is skipped with a line in
 // `skipped`. Throws InputError when there is none.
@@ -64,17 +67,20 @@ class Checkpointer {
   // each write. `wall_before`: wall time of the runs this one resumes.
   Checkpointer(const model::Model& model, std::string out_dir, CheckpointInfo info);
   // Called at every coupling boundary: writes when the interval (simulated time) has passed,
-  // or, in the automatic mode, when the wall time since the last write is at least 50 times
-  // what the last write took and at least a minute (so writing costs at most 2 %).
+  // or, in the automatic mode, when auto_due.
   void maybe_write(const Simulation& sim, double wall_s);
   // Writes now (a stop). Returns the path. Throws OutputError.
   std::string write(const Simulation& sim, double wall_s);
-  // At the end of a run: with an interval, always; in the automatic mode only after a
-  // minute of stepping (a shorter run costs less to repeat than a checkpoint may cost).
-  bool final_due(double wall_s) const {
-    return every_ > 0.0 || (every_ < 0.0 && wall_s >= kAutoMinimum);
+  // At the end of a run: with an interval, always; in the automatic mode when auto_due.
+  bool final_due(const Simulation& sim, double wall_s) const {
+    return every_ > 0.0 || (every_ < 0.0 && auto_due(sim, wall_s));
   }
-  static constexpr double kAutoMinimum = 60.0;  // s of wall time between automatic ones
+  // The automatic mode's rule: after a minute of stepping, a checkpoint is due when all
+  // written so far and this one (the last one's cost, or for the first one its estimated
+  // size at 75 MB/s) stay within 2 % of the wall time so far.
+  bool auto_due(const Simulation& sim, double wall_s) const;
+  static constexpr double kAutoMinimum = 60.0;  // s of wall time before the first
+  static constexpr double kAutoShare = 0.02;    // of the wall time, at most
   std::uint64_t last_hash() const { return info_.state_hash; }
   int written() const { return written_; }
   double write_seconds() const { return write_seconds_; }  // spent writing, all checkpoints
@@ -85,7 +91,8 @@ class Checkpointer {
   CheckpointInfo info_;
   double every_ = 0.0;  // s simulated; < 0 automatic; 0 none
   double next_time_ = 0.0;
-  double last_wall_ = 0.0, last_cost_ = 0.0;
+  double wall_start_ = 0.0;  // s: the wall time of the runs before this one (a resume)
+  double last_cost_ = 0.0;   // s the last write took
   int written_ = 0;
   double write_seconds_ = 0.0;
 };

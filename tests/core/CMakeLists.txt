@@ -1,2 +1,4 @@
 tilth_add_test(core_units_test units_test.cpp)
 target_link_libraries(core_units_test PRIVATE tilth_core)
+tilth_add_test(core_byte_io_test byte_io_test.cpp)
+target_link_libraries(core_byte_io_test PRIVATE tilth_core)

@@ -28,3 +28,6 @@ tilth_add_test(paraview_test paraview_test.cpp)
 target_link_libraries(paraview_test PRIVATE tilth_couple tilth_test_support)
 target_compile_definitions(paraview_test PRIVATE TILTH_PVPYTHON="${TILTH_PVPYTHON}"
   TILTH_PROGRAM="$<TARGET_FILE:tilth>")
+
+tilth_add_test(couple_checkpoint_test checkpoint_test.cpp)
+target_link_libraries(couple_checkpoint_test PRIVATE tilth_couple tilth_test_support)

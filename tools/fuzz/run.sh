@@ -12,22 +12,34 @@ cd "$(dirname "$0")/../.."
 runs=${1:-2000}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scene units urdf stl bed study)
+[ ${#targets[@]} -eq 0 ] && targets=(scene units urdf stl bed study checkpoint)
 
 # Why -O1 with line tables: half the build time of -O2 -g, and crash traces keep their lines.
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DTILTH_FUZZ=ON \
   -DTILTH_BUILD_TESTS=OFF -DTILTH_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS=-Wno-pass-failed > /dev/null
-cmake --build build-fuzz -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") > /dev/null
+cmake --build build-fuzz -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") tilth > /dev/null
 
 seeds=build-fuzz/seeds
 rm -rf "$seeds"
-mkdir -p "$seeds"/{scene,units,urdf,stl,bed,study}
+mkdir -p "$seeds"/{scene,units,urdf,stl,bed,study,checkpoint}
 cp scenes/*.yaml tests/app/bad_input/*.yaml "$seeds/scene/"
 cp scenes/studies/*.yaml "$seeds/study/"
 find models -name '*.urdf' -exec cp {} "$seeds/urdf/" \;
 cp tests/app/bad_input/*.urdf "$seeds/urdf/"
 find meshes -name '*.stl' -size -64k -exec cp {} "$seeds/stl/" \;
+# Checkpoints of the small scene fuzz_checkpoint reads them against, less their framing
+# (20 bytes of magic, version and size before the payload, the 8-byte checksum after it).
+if printf '%s\n' "${targets[@]}" | grep -qx checkpoint; then
+  ckp_run=build-fuzz/checkpoint_seed_run
+  rm -rf "$ckp_run"
+  ASAN_OPTIONS=detect_leaks=0 build-fuzz/tilth run tools/fuzz/checkpoint_scene.yaml \
+    --out "$ckp_run" > /dev/null 2>&1
+  for f in "$ckp_run"/checkpoints/*.tck; do
+    size=$(stat -c %s "$f")
+    tail -c +21 "$f" | head -c $((size - 28)) > "$seeds/checkpoint/$(basename "$f" .tck)"
+  done
+fi
 # Quantities as scenes write them: every value with a digit or a $ after "key: ".
 grep -ohE ':[[:space:]]+[^#{}\[]*[0-9$][^#{}\[,]*' scenes/*.yaml scenes/studies/*.yaml |
   sed -E 's/^:[[:space:]]+//; s/[[:space:]]+$//' | sort -u | head -300 |
