@@ -535,18 +535,20 @@ int run_command(const RunOptions& opt) {
   }
   progress.finish();
   // The end state, checkpointed (a stop, or a run to go on with --end) when it can be.
-  std::string last;
+  bool final_written = false;
   std::optional<std::uint64_t> hash;  // none: the run ended inside a coupling interval
   if (sim.at_boundary()) {
     if (sim.interrupted() ? m.scene.output.checkpoint_every != 0.0
                           : checkpoints.final_due(sim, wall_now())) {
-      last = checkpoints.write(sim, wall_now());
+      checkpoints.write(sim, wall_now());
+      final_written = true;
       hash = checkpoints.last_hash();
     } else {
       hash = couple::state_hash(sim);
     }
   }
-  summary.set_checkpoint(last, hash, checkpoints.written(), checkpoints.write_seconds());
+  summary.set_checkpoint(checkpoints.last_path(), hash, checkpoints.written(),
+                         checkpoints.write_seconds());
   summary.set_run(sim, wall_now());
   if (sim.interrupted()) {
     // Everything so far is kept: log rows, frames, series; the summary says where it stopped.
@@ -557,7 +559,7 @@ int run_command(const RunOptions& opt) {
     if (m.scene.output.report) write_report_of(out.string());
     std::cerr << fmt::format("tilth: stopped by {} at t = {:g} s; outputs so far are in {}/\n",
                              name, sim.time(), out.string());
-    if (!last.empty())
+    if (final_written)
       std::cerr << fmt::format("tilth: continue with: tilth run {} --resume {}\n", opt.scene,
                                out.string());
     return 128 + sig;

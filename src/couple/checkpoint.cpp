@@ -251,7 +251,8 @@ bool Checkpointer::auto_due(const Simulation& sim, double wall_s) const {
   // writing and fsync); later ones from the last write, which learns a slower disk.
   double bytes = 1e5;
   if (sim.has_bed())
-    bytes += 200.0 * static_cast<double>(sim.bed().n) + 28.0 * static_cast<double>(sim.bed().nl.pairs);
+    bytes +=
+        200.0 * static_cast<double>(sim.bed().n) + 28.0 * static_cast<double>(sim.bed().nl.pairs);
   if (sim.bonds()) bytes += 150.0 * static_cast<double>(sim.bonds()->size());
   const double expected = written_ > 0 ? last_cost_ : bytes / 75e6;
   return write_seconds_ + expected <= kAutoShare * (wall_s - wall_start_);
@@ -279,6 +280,7 @@ std::string Checkpointer::write(const Simulation& sim, double wall_s) {
   const std::vector<std::string> names = list_checkpoints(fs::path(folder_).parent_path().string());
   for (std::size_t i = 0; i + 2 < names.size(); ++i) fs::remove(names[i], ec);
   ++written_;
+  last_path_ = path;
   last_cost_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_seconds_ += last_cost_;
   return path;

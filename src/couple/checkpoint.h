@@ -82,6 +82,7 @@ class Checkpointer {
   static constexpr double kAutoMinimum = 60.0;  // s of wall time before the first
   static constexpr double kAutoShare = 0.02;    // of the wall time, at most
   std::uint64_t last_hash() const { return info_.state_hash; }
+  const std::string& last_path() const { return last_path_; }  // "" before the first
   int written() const { return written_; }
   double write_seconds() const { return write_seconds_; }  // spent writing, all checkpoints
 
@@ -95,6 +96,7 @@ class Checkpointer {
   double last_cost_ = 0.0;   // s the last write took
   int written_ = 0;
   double write_seconds_ = 0.0;
+  std::string last_path_;
 };
 
 }  // namespace tilth::couple

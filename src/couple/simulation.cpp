@@ -124,6 +124,27 @@ void Simulation::add_wall_by_part(const WallByPart& before) {
   wall_.snapshots += before.snapshots;
 }
 
+void Simulation::refuse_tools_inside_bed() {
+  const model::Model& model = model_;
+  // SPEC: a part placed inside a settled bed traps particles and gives meaningless
+  // forces; it must enter from outside (or the bed be prepared around it).
+  walls_->begin_interval(*mbd_);
+  walls_->place(0.0);
+  for (std::size_t i = 0; i < walls_->count(); ++i)
+    if (std::size_t n = walls_->overlapping(i, *bed_); n > 0) {
+      const model::Link& link = model.machine.links[static_cast<std::size_t>(walls_->link(i))];
+      double top = 0.0;
+      for (std::size_t p = 0; p < bed_->n; ++p) top = std::max(top, bed_->z[p] + bed_->radius[p]);
+      throw InputError(
+          model.scene.machine->position_where,
+          fmt::format("link '{}' starts inside the bed ({} particles overlap it): a tool must "
+                      "enter the bed from outside. Start it above the surface (highest "
+                      "particle top at z = {:.4f} m) or outside the bin and let the hitch "
+                      "bring it in",
+                      link.name, n, top));
+    }
+}
+
 void Simulation::set_up(const std::string& out_dir, bool resume, std::uint64_t log_bytes) {
   const model::Model& model = model_;
   // machine.height_from: surface places the machine from the bed's own surface.
@@ -133,26 +154,7 @@ void Simulation::set_up(const std::string& out_dir, bool resume, std::uint64_t l
   if (mbd_ && bed_ && !model.coupled.empty()) {
     walls_ = std::make_unique<LinkWalls>(model);
     // A resumed run's parts are where the checkpoint put them, maybe deep in the soil.
-    if (!resume) {
-      // SPEC: a part placed inside a settled bed traps particles and gives meaningless
-      // forces; it must enter from outside (or the bed be prepared around it).
-      walls_->begin_interval(*mbd_);
-      walls_->place(0.0);
-      for (std::size_t i = 0; i < walls_->count(); ++i)
-        if (std::size_t n = walls_->overlapping(i, *bed_); n > 0) {
-          const model::Link& link = model.machine.links[static_cast<std::size_t>(walls_->link(i))];
-          double top = 0.0;
-          for (std::size_t p = 0; p < bed_->n; ++p)
-            top = std::max(top, bed_->z[p] + bed_->radius[p]);
-          throw InputError(
-              model.scene.machine->position_where,
-              fmt::format("link '{}' starts inside the bed ({} particles overlap it): a tool must "
-                          "enter the bed from outside. Start it above the surface (highest "
-                          "particle top at z = {:.4f} m) or outside the bin and let the hitch "
-                          "bring it in",
-                          link.name, n, top));
-        }
-    }
+    if (!resume) refuse_tools_inside_bed();
   }
   coupling_ = model.bed ? model.scene.time.coupling : 1;
   if (walls_) clearance_ = std::make_unique<WallClearance>(model, *walls_, surface0_);

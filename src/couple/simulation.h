@@ -106,6 +106,8 @@ class Simulation {
   // What both constructors do; `resume`: the state comes from a checkpoint (no first-start
   // checks, bonds and liquid as saved, the log continued at log_bytes).
   void set_up(const std::string& out_dir, bool resume, std::uint64_t log_bytes);
+  // SPEC: throws InputError when a coupled link starts inside the bed.
+  void refuse_tools_inside_bed();
   void step();
   // One DEM step, with the bond pass after the contact forces when there are bonds.
   void dem_step(dem::MeshWalls* meshes);

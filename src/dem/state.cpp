@@ -124,4 +124,23 @@ Vec3 State::momentum() const {
   return p;
 }
 
+std::string State::clump_inconsistency() {
+  Clumps& c = clumps;
+  if (body.empty()) return c.size() == 0 ? "" : "clumps without members";
+  c.map.refresh(*this);
+  std::size_t members = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (c.id[k] >= c.next_id) return "a clump id beyond next_id";
+    for (std::uint32_t m = 0; m < c.members[k]; ++m) {
+      const std::uint32_t i = c.map[c.first[k] + m];
+      if (i == kNone || body[i] != c.id[k])
+        return "clump " + std::to_string(c.id[k]) + " misses member " + std::to_string(m);
+    }
+    members += c.members[k];
+  }
+  std::size_t tagged = 0;
+  for (std::size_t i = 0; i < n; ++i) tagged += body[i] != kNone ? 1 : 0;
+  return tagged == members ? "" : "clump members without their clump";
+}
+
 }  // namespace tilth::dem

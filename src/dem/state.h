@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/vec.h"
@@ -118,6 +119,10 @@ struct State {
   double kinetic_energy() const;
   Vec3 momentum() const;  // kg m/s, likewise
   bool is_member(std::size_t i) const { return !body.empty() && body[i] != IdIndexMap::kMissing; }
+  // What is wrong with the clumps as read from a file (a member missing or tagged with
+  // another clump, a member without its clump, an id past next_id), or "" (bed files and
+  // checkpoints check it before anything steps).
+  std::string clump_inconsistency();
 };
 
 inline constexpr std::uint32_t kNone = IdIndexMap::kMissing;

@@ -134,6 +134,7 @@ void read_state(ByteReader& in, State& s) {
   s.next_id = in.get<std::uint32_t>();
   for (std::size_t i = 0; i < s.n; ++i)
     if (s.id[i] >= s.next_id) in.fail("has a particle id beyond next_id");
+  if (std::string why = s.clump_inconsistency(); !why.empty()) in.fail("has " + why);
   s.removed = in.get<std::uint64_t>();
   s.removed_mass = in.get<double>();
   s.removed_liquid = in.get<double>();

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <set>
@@ -23,6 +24,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "core/byte_io.h"
 #include "core/error.h"
 #include "couple/bed_source.h"
 #include "couple/log_columns.h"
@@ -121,9 +123,23 @@ std::string settings_text(const StudyFile& s, const Run& r) {
   return t;
 }
 
-// study_run.json of a run folder: what ran, how it ended.
+// study_run.json's format; a record of another is not trusted (the run goes again).
+constexpr int kRecordFormat = 1;
+
+// FNV-1a of a run's summary.json (hex), or "" when there is none: a record holds it so that
+// a summary changed or damaged after the run is not read as its results.
+std::string summary_checksum(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json", std::ios::binary);
+  if (!in) return "";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return fmt::format("{:016x}", fnv1a(text.data(), text.size()));
+}
+
+// study_run.json of a run folder: what ran, how it ended, its summary's checksum.
 void write_record(const fs::path& dir, const StudyFile& s, const Run& r, const RunResult& res) {
   post::Json j = post::Json::object();
+  j["format"] = kRecordFormat;
+  j["summary_fnv1a"] = summary_checksum(dir);
   j["settings"] = settings_text(s, r);
   j["exit_code"] = res.exit_code;
   j["wall_s"] = res.wall_s;
@@ -137,7 +153,19 @@ bool read_record(const fs::path& dir, const StudyFile& s, const Run& r, RunResul
   if (!fs::exists(p)) return false;
   try {
     const YAML::Node j = YAML::LoadFile(p.string());
+    if (!j["format"] || j["format"].as<int>() != kRecordFormat) {
+      std::cerr << fmt::format("study: {} is not a record this build reads: the run goes again\n",
+                               p.string());
+      return false;
+    }
     if (j["settings"].as<std::string>() != settings_text(s, r)) return false;
+    if (j["summary_fnv1a"].as<std::string>() != summary_checksum(dir)) {
+      std::cerr << fmt::format(
+          "study: {} does not match its record (changed or damaged since "
+          "the run): the run goes again\n",
+          (dir / "summary.json").string());
+      return false;
+    }
     res.exit_code = j["exit_code"].as<int>();
     res.wall_s = j["wall_s"].as<double>();
     res.max_rss_mb = j["max_rss_mb"].as<double>();

@@ -306,6 +306,23 @@ TEST(StudyRunner, WholeStudyKeepsUnstableRunsAndResumes) {
   EXPECT_NE(log.find("run 002 (bed.max_overlap=0.01): done earlier, exit 3"), std::string::npos)
       << log;
   EXPECT_EQ(read(out / "study.csv"), csv);
+  // A run's summary.json changed after its record was written (its checksum differs): not
+  // read as results; that run goes again, with a line saying why, and gives the same row.
+  { std::ofstream(out / "runs" / "001" / "summary.json", std::ios::app) << " "; }
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.path() / "log");
+  const std::string log1 = read(dir.path() / "log");
+  EXPECT_NE(log1.find("does not match its record"), std::string::npos) << log1;
+  EXPECT_NE(log1.find("run 001 (bed.max_overlap=0.3): started"), std::string::npos) << log1;
+  EXPECT_EQ(log1.find("run 000 (bed.max_overlap=0.5): started"), std::string::npos) << log1;
+  // A record of another format is not trusted either.
+  const std::filesystem::path record = out / "runs" / "000" / "study_run.json";
+  std::string text = read(record);
+  text.replace(text.find("\"format\": 1"), 11, "\"format\": 9");
+  std::ofstream(record) << text;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read(dir.path() / "log");
+  const std::string log0 = read(dir.path() / "log");
+  EXPECT_NE(log0.find("is not a record this build reads"), std::string::npos) << log0;
+  EXPECT_NE(log0.find("run 000 (bed.max_overlap=0.5): started"), std::string::npos) << log0;
   // A value added in front renumbers the runs: the finished ones are found by their
   // settings, moved to their new numbers, and only the new value runs.
   std::string more = kStudy;

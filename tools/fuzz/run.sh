@@ -14,10 +14,7 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(scene units urdf stl bed study checkpoint)
 
-# Why -O1 with line tables: half the build time of -O2 -g, and crash traces keep their lines.
-cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DTILTH_FUZZ=ON \
-  -DTILTH_BUILD_TESTS=OFF -DTILTH_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS=-Wno-pass-failed > /dev/null
+bash tools/fuzz/configure.sh
 cmake --build build-fuzz -j"$(nproc)" --target $(printf 'fuzz_%s ' "${targets[@]}") tilth > /dev/null
 
 seeds=build-fuzz/seeds

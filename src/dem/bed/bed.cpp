@@ -20,26 +20,6 @@ namespace {
 
 constexpr char kMagic[8] = {'T', 'I', 'L', 'T', 'H', 'B', 'E', 'D'};
 
-// Every clump's members are present and tagged with it, and every member's clump exists.
-void check_clumps(State& s, const std::string& path) {
-  Clumps& c = s.clumps;
-  if (s.body.empty()) return;
-  c.map.refresh(s);
-  std::size_t members = 0;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    if (c.id[k] >= c.next_id) throw InputError({path}, "bed file has a clump id beyond next_id");
-    for (std::uint32_t m = 0; m < c.members[k]; ++m) {
-      const std::uint32_t i = c.map[c.first[k] + m];
-      if (i == kNone || s.body[i] != c.id[k])
-        throw InputError({path}, fmt::format("bed file: clump {} misses member {}", c.id[k], m));
-    }
-    members += c.members[k];
-  }
-  std::size_t tagged = 0;
-  for (std::size_t i = 0; i < s.n; ++i) tagged += s.body[i] != kNone ? 1 : 0;
-  if (tagged != members) throw InputError({path}, "bed file has clump members without their clump");
-}
-
 }  // namespace
 
 std::size_t lattice_count(const LatticeFill& f) {
@@ -226,7 +206,8 @@ State load_bed(const std::string& path) {
   for (auto* v : {&s.fx, &s.fy, &s.fz, &s.tx, &s.ty, &s.tz}) v->assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     if (s.id[i] >= s.next_id) throw InputError({path}, "bed file has an id beyond next_id");
-  check_clumps(s, path);
+  if (std::string why = s.clump_inconsistency(); !why.empty())
+    throw InputError({path}, "bed file: " + why);
   return s;
 }
 
