@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build everything with warnings as errors, run
-# the fuzz smoke run, then every test (ctest). Exits non-zero if anything fails.
+# the fuzz smoke run and the unit tests under the sanitizers, then every test (ctest).
+# Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
@@ -9,5 +10,8 @@ cmake --build build-test -j"$(nproc)"
 # A fuzz smoke run: every input reader 2,000 times under ASan + UBSan, from the committed
 # corpus (docs/reliability.md); fails on any crash. Before ctest, whose summary ends the output.
 bash tools/fuzz/run.sh 2000
+# The unit tests again under ASan + UBSan, in the fuzz build (tools/sanitize/unit_tests.sh
+# says which are left out and why).
+bash tools/sanitize/unit_tests.sh
 cd build-test
 ctest --output-on-failure -j"$(nproc)"

@@ -76,7 +76,9 @@ class ByteReader {
   void get_array(std::vector<T>& v, std::size_t n) {
     need(n, sizeof(T));
     v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), bytes_.data() + pos_, n * sizeof(T));
+    // Why the test: an empty vector's data() may be null, and memcpy to null is undefined
+    // even for 0 bytes (found by fuzz_checkpoint under UBSan).
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), bytes_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
   template <class T>

@@ -126,6 +126,9 @@ struct State {
 };
 
 inline constexpr std::uint32_t kNone = IdIndexMap::kMissing;
+// Particle ids a state may have given out: the id -> index maps take 4 bytes per id, so a
+// file claiming more (8 GB of map) is refused as corrupt rather than allocated.
+inline constexpr std::uint32_t kMaxParticleIds = 1u << 31;
 
 template <class Pred>
 double State::remove_where(Pred drop) {

@@ -132,6 +132,7 @@ void read_state(ByteReader& in, State& s) {
   s.time = in.get<double>();
   s.steps = in.get<std::uint64_t>();
   s.next_id = in.get<std::uint32_t>();
+  if (s.next_id > kMaxParticleIds) in.fail("holds more particle ids than tilth keeps");
   for (std::size_t i = 0; i < s.n; ++i)
     if (s.id[i] >= s.next_id) in.fail("has a particle id beyond next_id");
   if (std::string why = s.clump_inconsistency(); !why.empty()) in.fail("has " + why);

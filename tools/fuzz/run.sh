@@ -49,7 +49,9 @@ for t in "${targets[@]}"; do
   # Why -rss_limit_mb 4096: assimp and urdfdom allocate freely on odd input; a real leak or
   # blow-up still shows.
   log="build-fuzz/fuzz_$t.log"
-  if (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 "./tools/fuzz/fuzz_$t" -runs="$runs" \
+  # halt_on_error: undefined behaviour is a crash (a report alone would scroll past).
+  if (cd build-fuzz && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+        "./tools/fuzz/fuzz_$t" -runs="$runs" \
         -max_len=65536 -rss_limit_mb=4096 -print_final_stats=1 \
         "corpus/$t" "../tools/fuzz/corpus/$t" "seeds/$t" > "fuzz_$t.log" 2>&1); then
     grep -E "INITED|DONE|stat::(number_of_executed_units|new_units_added)" "$log"

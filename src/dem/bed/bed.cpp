@@ -170,6 +170,8 @@ State load_bed(const std::string& path) {
   const auto n = static_cast<std::size_t>(r.get<std::uint64_t>());
   s.time = r.get<double>();
   s.next_id = r.get<std::uint32_t>();
+  if (s.next_id > kMaxParticleIds)
+    throw InputError({path}, "bed file holds more particle ids than tilth keeps");
   r.get_array(s.id, n);
   r.get_array(s.material, n);
   for (auto* v : {&s.radius, &s.mass, &s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.wx, &s.wy, &s.wz})
