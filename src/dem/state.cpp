@@ -3,11 +3,15 @@
 
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace tilth::dem {
 
 std::uint32_t State::add_sphere(const Vec3& pos, double r, double density, int mat, const Vec3& vel,
                                 const Vec3& omega) {
+  // Why here: a state past the limit could not be read back from its checkpoint.
+  if (next_id >= kMaxParticleIds)
+    throw std::runtime_error("more than 268 million particles made in one run: tilth's limit");
   const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   x.push_back(pos.x());
   y.push_back(pos.y());

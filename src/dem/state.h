@@ -126,9 +126,10 @@ struct State {
 };
 
 inline constexpr std::uint32_t kNone = IdIndexMap::kMissing;
-// Particle ids a state may have given out: the id -> index maps take 4 bytes per id, so a
-// file claiming more (8 GB of map) is refused as corrupt rather than allocated.
-inline constexpr std::uint32_t kMaxParticleIds = 1u << 31;
+// Particle ids a state may have given out (268 million): the id -> index maps take 4 bytes
+// per id ever given, so a file claiming more (over 1 GB of map) is refused as corrupt rather
+// than allocated. A run making a 20 s M1 spray's droplets uses about 0.2 million.
+inline constexpr std::uint32_t kMaxParticleIds = 1u << 28;
 
 template <class Pred>
 double State::remove_where(Pred drop) {

@@ -53,9 +53,10 @@ class Multibody {
   LinkState link_state(int link) const;  // indexed like model.machine.links
 
   // Checkpoints: time, every joint's position and speed (the hitch's too) and the last
-  // step's efforts. Bullet keeps no other state between our steps for a machine without a
-  // ground plane (its joint motors and limits start each step from zero impulse); with
-  // one, the ground contacts' warm-start impulses are not restored (docs/reliability.md).
+  // step's efforts. Bullet keeps no other state between our steps that the next one reads:
+  // multibody motors, limits and loops start each step from zero impulse, and so do the
+  // links' contacts with the ground plane (the solver mode lacks
+  // SOLVER_USE_ARTICULATED_WARMSTARTING); tests/app/resume_test.cpp checks it with one.
   void write_state(ByteWriter& out) const;
   void read_state(ByteReader& in);
 

@@ -13,7 +13,13 @@ target_compile_definitions(app_signal_test PRIVATE TILTH_BIN="$<TARGET_FILE:tilt
 target_link_libraries(app_signal_test PRIVATE tilth_test_support yaml-cpp)
 add_dependencies(app_signal_test tilth)
 
-tilth_add_test(app_resume_test resume_test.cpp)
-target_compile_definitions(app_resume_test PRIVATE TILTH_BIN="$<TARGET_FILE:tilth>")
-target_link_libraries(app_resume_test PRIVATE tilth_test_support yaml-cpp)
+# One ctest for the whole program, not one per test: the M1-unit tests share one prepared
+# bed and one straight run (their suite's set-up), which per-test processes would repeat.
+add_executable(app_resume_test resume_test.cpp)
+target_link_libraries(app_resume_test PRIVATE GTest::gtest_main tilth_warnings tilth_test_support
+  yaml-cpp)
+target_compile_definitions(app_resume_test PRIVATE TILTH_SOURCE_DIR="${TILTH_SOURCE_DIR}"
+  TILTH_BIN="$<TARGET_FILE:tilth>")
 add_dependencies(app_resume_test tilth)
+add_test(NAME app_resume_test COMMAND app_resume_test)
+set_tests_properties(app_resume_test PROPERTIES TIMEOUT 900)

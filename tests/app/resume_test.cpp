@@ -171,13 +171,17 @@ TEST_F(M1Unit, SigtermWritesACheckpointAndTheResumedRunMatches) {
   expect_same_run(straight(), out);
 }
 
+// Killed at a moment drawn from the seed after the first checkpoint exists.
 TEST_F(M1Unit, SigkillAtRandomMomentsThenResumeMatchesTheStraightRun) {
   for (unsigned seed : {1u, 2u, 3u}) {
     SCOPED_TRACE(seed);
     TempDir dir;
     const fs::path out = dir.path() / "out";
     std::mt19937 rng(seed);
-    const int delay_ms = std::uniform_int_distribution<int>(0, 1500)(rng);
+    // Within the first 60 % of the straight run's stepping time, whatever the machine's speed.
+    const double wall =
+        YAML::LoadFile((straight() / "summary.json").string())["run"]["wall_s"].as<double>();
+    const int delay_ms = std::uniform_int_distribution<int>(0, static_cast<int>(600.0 * wall))(rng);
     const pid_t pid =
         start(run(out.string()) + std::vector<std::string>{"--end", kEnd}, dir.path());
     wait_for([&] { return has_checkpoint(out); }, 60.0);
@@ -408,6 +412,25 @@ TEST(ResumeBonded, TheM3BeamUnderItsNoseContinuesBitForBit) {
   expect_same_run(a, b);
   const std::string log = slurp(a / "log.csv");
   EXPECT_NE(log.find("bed.bonds"), std::string::npos) << "the scene has no bonds";
+}
+
+// The M1 unit without soil, its shovel digging into a ground plane each turn (Bullet
+// contacts between the links and the plane): no warm start to lose, bit for bit.
+TEST(ResumeMachine, TheShovelOnAGroundPlaneContinuesBitForBit) {
+  TempDir dir;
+  const std::vector<std::string> args = {tilth::testing::source_dir() + "/scenes/m1_fourbar.yaml",
+                                         "--set", "ground.height=-0.03 m",
+                                         "--set", "output.checkpoint_every=0.5 s",
+                                         "--set", "output.frames=~"};
+  const fs::path a = dir.path() / "a", b = dir.path() / "b";
+  auto run = [&](const std::vector<std::string>& more) {
+    return tilth(std::vector<std::string>{"run"} + args + more, dir.path());
+  };
+  ASSERT_EQ(run({"--end", "2", "--out", a.string()}).code, 0);
+  ASSERT_EQ(run({"--end", "1", "--out", b.string()}).code, 0);
+  const Ran r = run({"--end", "2", "--resume", b.string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_run(a, b);
 }
 
 }  // namespace

@@ -1,24 +1,25 @@
 #!/usr/bin/env bash
 # The unit tests under AddressSanitizer and UndefinedBehaviorSanitizer (clang, -O1): built in
 # build-fuzz/, whose libraries tools/fuzz/run.sh has already built sanitized, and run by
-# ctest. Left out, because the Release ctest runs them and under the sanitizers they would
-# take most of an hour: the tests that run committed scenes whole or the program for long
-# (scene checks, the signal tests, the M1 unit resume tests, the report in a browser,
-# meshgen) and the long physics tests listed in `heavy` (over 2 s each in Release). The
-# bad-input cases and the bed and bonded-beam resume tests do run: the sanitized program on
-# each malformed input, and through a checkpoint and back. Any sanitizer report fails its
-# test (leaks inside OSMesa are suppressed: lsan.supp says why). Prints the ctest summary;
-# exits non-zero when a test fails.
+# ctest. Built and run: the test programs in `targets`, the engine's, the machine's and the
+# readers' unit tests (particles, contacts, neighbour lists, bonds, clumps, liquid, meshes,
+# Bullet joints, bed files, checkpoints' fingerprint, CSV and JSON, study files) and the
+# bad-input cases (the sanitized program on each malformed input); checkpoints' state
+# reader is fuzz_checkpoint's. Left out, to keep the test command well under 30 minutes
+# (the Release ctest runs them): the coupled-scene, rendering, report, study-runner and
+# resume programs, and, among the tests built, those in `heavy` (over 2 s each in Release).
+# Any sanitizer report fails its test (leaks inside OSMesa are suppressed: lsan.supp says
+# why). Prints the ctest summary; exits non-zero when a test fails.
 #   bash tools/sanitize/unit_tests.sh
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bash tools/fuzz/configure.sh
-cmake --build build-fuzz -j"$(nproc)" > /dev/null
-heavy='^scene_check\.|^report\.in_browser$|^meshgen|^(Signals|M1Unit|ResumeBed|ResumeBonded|RenderCommand)\.'
-heavy+='|^(TineCoupling|CoarseGrain|DemRepose|Wheel|Extremes)\.'
-heavy+='|^Coupling\.(SledDraft|BlockResting)|^Strew\.BondedStubble|^Factory\.(CrankAngle|ClumpStream)'
-heavy+='|^(Liquid|ClumpMotion)\.ResultsDoNotDependOnTheThreadCount|^StudyRunner\.|^M2Soil\.BondedBlock'
-heavy+='|^DemBed\.SettledM1Soil|^Paraview\.'
+targets=(core_units_test core_byte_io_test post_test study_test dem_test dem_mesh_test
+  mbd_joints_test mbd_primitives_test mbd_fourbar_test couple_checkpoint_test bed_file_test
+  app_bad_input_test tilth)
+cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}" > /dev/null
+heavy='_NOT_BUILT$|^(M1Unit|DemRepose)\.|^Factory\.(CrankAngle|ClumpStream)|^Strew\.BondedStubble'
+heavy+='|^(Liquid|ClumpMotion)\.ResultsDoNotDependOnTheThreadCount|^StudyRunner\.|^DemBed\.SettledM1Soil'
 cd build-fuzz
 # halt_on_error: a UB report fails the test instead of scrolling past.
 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/../tools/sanitize/lsan.supp \
