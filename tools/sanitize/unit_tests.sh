@@ -18,7 +18,10 @@ targets=(core_units_test core_byte_io_test post_test study_test dem_test dem_mes
   mbd_joints_test mbd_primitives_test mbd_fourbar_test couple_checkpoint_test bed_file_test
   app_bad_input_test tilth)
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}" > /dev/null
-heavy='_NOT_BUILT$|^(M1Unit|DemRepose)\.|^Factory\.(CrankAngle|ClumpStream)|^Strew\.BondedStubble'
+# Programs not in `targets` show as NAME_NOT_BUILT; the tests that are not GoogleTest
+# programs (scene checks, the browser report, meshgen's files, the resume program) by name.
+heavy='_NOT_BUILT$|^scene_check\.|^report\.in_browser$|^meshgen_committed_files_match$|^app_resume_test$'
+heavy+='|^(M1Unit|DemRepose)\.|^Factory\.(CrankAngle|ClumpStream)|^Strew\.BondedStubble'
 heavy+='|^(Liquid|ClumpMotion)\.ResultsDoNotDependOnTheThreadCount|^StudyRunner\.|^DemBed\.SettledM1Soil'
 cd build-fuzz
 # halt_on_error: a UB report fails the test instead of scrolling past.
