@@ -108,8 +108,10 @@ void read_state(ByteReader& in, State& s) {
   in.get_vector(s.material);
   in.get_vector(s.id);
   in.get_vector(s.body);
-  for (std::size_t i = 0; i < 18; ++i)
-    if (particle_doubles(s)[i]->size() != s.n) in.fail("has a particle array of the wrong size");
+  // Every array but the last two (the liquid, optional: empty or one value per particle).
+  const auto doubles = particle_doubles(s);
+  for (std::size_t i = 0; i + 2 < doubles.size(); ++i)
+    if (doubles[i]->size() != s.n) in.fail("has a particle array of the wrong size");
   check_size(in, s.liquid.size(), s.n, "liquid");
   check_size(in, s.liquid_initial.size(), s.n, "initial liquid");
   check_size(in, s.body.size(), s.n, "clump membership");

@@ -33,26 +33,24 @@ CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns,
     : columns_(columns.size()), path_(path) {
   file_ = std::fopen(path.c_str(), "r+");
   if (!file_) throw OutputError(path, std::strerror(errno));
+  // The constructor throws, so no destructor closes the file: close it first.
+  auto fail = [this](const auto& error) {
+    std::fclose(file_);
+    file_ = nullptr;
+    throw error;
+  };
   const std::string header = header_of(columns);
   std::string found(header.size(), '\0');
-  if (std::fread(found.data(), 1, found.size(), file_) != found.size() || found != header) {
-    std::fclose(file_);
-    file_ = nullptr;
-    throw std::runtime_error(
-        fmt::format("'{}' does not start with this scene's log columns: it is not this run's "
-                    "log",
-                    path));
-  }
+  if (std::fread(found.data(), 1, found.size(), file_) != found.size() || found != header)
+    fail(std::runtime_error(fmt::format(
+        "'{}' does not start with this scene's log columns: it is not this run's log", path)));
   // A log shorter than at the checkpoint lost rows the checkpoint counts: no continuing it.
-  if (std::fseek(file_, 0, SEEK_END) != 0 || std::ftell(file_) < static_cast<long>(size)) {
-    std::fclose(file_);
-    file_ = nullptr;
-    throw std::runtime_error(fmt::format(
-        "'{}' is shorter than at the checkpoint ({} bytes): rows are missing", path, size));
-  }
+  if (std::fseek(file_, 0, SEEK_END) != 0 || std::ftell(file_) < static_cast<long>(size))
+    fail(std::runtime_error(fmt::format(
+        "'{}' is shorter than at the checkpoint ({} bytes): rows are missing", path, size)));
   if (::ftruncate(fileno(file_), static_cast<off_t>(size)) != 0 ||
       std::fseek(file_, 0, SEEK_END) != 0)
-    throw OutputError(path, std::strerror(errno));
+    fail(OutputError(path, std::strerror(errno)));
   bytes_ = size;
 }
 

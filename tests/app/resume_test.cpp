@@ -419,9 +419,12 @@ TEST(ResumeBonded, TheM3BeamUnderItsNoseContinuesBitForBit) {
 TEST(ResumeMachine, TheShovelOnAGroundPlaneContinuesBitForBit) {
   TempDir dir;
   const std::vector<std::string> args = {tilth::testing::source_dir() + "/scenes/m1_fourbar.yaml",
-                                         "--set", "ground.height=-0.03 m",
-                                         "--set", "output.checkpoint_every=0.5 s",
-                                         "--set", "output.frames=~"};
+                                         "--set",
+                                         "ground.height=-0.03 m",
+                                         "--set",
+                                         "output.checkpoint_every=0.5 s",
+                                         "--set",
+                                         "output.frames=~"};
   const fs::path a = dir.path() / "a", b = dir.path() / "b";
   auto run = [&](const std::vector<std::string>& more) {
     return tilth(std::vector<std::string>{"run"} + args + more, dir.path());

@@ -91,7 +91,8 @@ TEST(ByteIo, FramedFilesRefuseWrongMagicVersionSizeAndChecksum) {
 }
 
 TEST(ByteIo, AFileThatCannotBeWrittenIsAnOutputErrorAndLeavesNoTemporary) {
-  const fs::path dir = fs::temp_directory_path() / ("tilth_byte_io_missing_" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("tilth_byte_io_missing_" + std::to_string(getpid()));
   try {
     write_file_atomically((dir / "a.txt").string(), {"text"}, false);
     FAIL() << "a missing folder must be refused";

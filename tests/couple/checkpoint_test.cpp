@@ -40,14 +40,15 @@ TEST(Checkpoint, FingerprintHoldsTheSettingsButNotTheEndOrTheCheckpointInterval)
   const std::vector<std::string> a = fingerprint(dir, {});
   EXPECT_NE(std::find(a.begin(), a.end(), "params.height = 0.6 m"), a.end());
   EXPECT_NE(std::find(a.begin(), a.end(), "machine.position[2] = $height"), a.end());
-  EXPECT_EQ(std::count_if(a.begin(), a.end(),
-                          [](const std::string& l) { return l.rfind("machine URDF = fnv1a", 0) == 0; }),
-            1);
+  EXPECT_EQ(
+      std::count_if(a.begin(), a.end(),
+                    [](const std::string& l) { return l.rfind("machine URDF = fnv1a", 0) == 0; }),
+      1);
   EXPECT_TRUE(couple::fingerprint_changes(
                   a, fingerprint(dir, {{"time.end", "5 s"}, {"output.checkpoint_every", "1 s"}}))
                   .empty());
-  const std::vector<std::string> changes =
-      couple::fingerprint_changes(a, fingerprint(dir, {{"height", "0.5 m"}, {"time.mbd_dt", "0.5 ms"}}));
+  const std::vector<std::string> changes = couple::fingerprint_changes(
+      a, fingerprint(dir, {{"height", "0.5 m"}, {"time.mbd_dt", "0.5 ms"}}));
   ASSERT_EQ(changes.size(), 2u);
   EXPECT_EQ(changes[0], "params.height: 0.6 m -> 0.5 m");
   EXPECT_EQ(changes[1], "time.mbd_dt: 1 ms -> 0.5 ms");
