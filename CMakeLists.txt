@@ -32,6 +32,17 @@ find_package(PNG REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS headers)   # Boost.Math: the F and t distributions of tilth study
 find_package(Threads REQUIRED)
+# OpenCV (tilth photo-index): Debian's per-module packages ship no CMake or pkg-config file
+# of their own (that is libopencv-dev's, which brings all of OpenCV), so the three modules
+# are found by hand.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(cv core imgproc imgcodecs)
+  find_library(OPENCV_${cv}_LIBRARY opencv_${cv} REQUIRED)
+  list(APPEND OPENCV_LIBRARIES ${OPENCV_${cv}_LIBRARY})
+endforeach()
+add_library(tilth_opencv INTERFACE)
+target_include_directories(tilth_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(tilth_opencv INTERFACE ${OPENCV_LIBRARIES})
 
 # Warnings for our own targets only (not for third-party headers included as SYSTEM).
 add_library(tilth_warnings INTERFACE)

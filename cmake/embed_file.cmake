@@ -8,8 +8,8 @@ file(WRITE "${OUTPUT}.tmp"
   "// Generated from ${name} by cmake/embed_file.cmake: do not edit.\n"
   "#include <string_view>\n"
   "namespace tilth::embedded {\n"
-  "namespace {\nconst char kBytes[] = {${bytes} 0};\n}  // namespace\n"
+  "namespace {\nconst char ${SYMBOL}_bytes[] = {${bytes} 0};\n}  // namespace\n"
   "extern const std::string_view ${SYMBOL};\n"
-  "const std::string_view ${SYMBOL}(kBytes, sizeof(kBytes) - 1);\n"
+  "const std::string_view ${SYMBOL}(${SYMBOL}_bytes, sizeof(${SYMBOL}_bytes) - 1);\n"
   "}  // namespace tilth::embedded\n")
 file(RENAME "${OUTPUT}.tmp" "${OUTPUT}")

@@ -104,3 +104,15 @@ output:
     camera: side
     color: liquid
     slab: {normal: [0, 1, 0], from: 0.12 m, to: 0.28 m}   # the unit's plane, cut away
+
+# SPEC M1's mixing index on one sampling space of SPEC's size (1475 x 340 mm, 20 x 5
+# cells, the 100 mm cover layer below the start surface and everything the shovel lifted
+# above it), where the unit has worked the strip: x 0.26 .. 1.74 m, across its centre line.
+# The study's three spaces need the full bin (issue 15); one unit's two nozzles wet less
+# of the layer than the machine's 18 (summary.json metrics, mixing_index_cells.csv,
+# mixing_index/centre.png).
+metrics:
+  mixing_index:
+    materials: [soil]
+    spaces:
+      centre: {x: 1.0 m, y: 0.2 m}

@@ -9,7 +9,7 @@ endfunction()
 
 add_subdirectory(support)
 
-foreach(module core scene model mbd dem couple render post report study app scenes)
+foreach(module core scene model mbd dem metrics photo couple render post report study app scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST TILTH_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

@@ -13,6 +13,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev
   libgtest-dev libbenchmark-dev
   gnuplot-nox libboost-dev
+  # tilth photo-index: OpenCV's core, image processing and image files only (not the
+  # whole libopencv-dev, which brings VTK, Qt and the DNN modules).
+  libopencv-imgproc-dev libopencv-imgcodecs-dev
   # The tests read tilth's ParaView files with ParaView itself (pvpython, headless under
   # Xvfb) and open its reports in headless Chromium.
   python3-paraview python3-numpy xvfb xauth chromium python3-pil fonts-dejavu-core

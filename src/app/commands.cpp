@@ -22,6 +22,8 @@
 #include "couple/bed_source.h"
 #include "couple/checkpoint.h"
 #include "couple/log_columns.h"
+#include "couple/mixing_metric.h"
+#include "couple/mixing_views.h"
 #include "couple/simulation.h"
 #include "dem/bed/bed.h"
 #include "dem/bonds/bond_timestep.h"
@@ -295,6 +297,25 @@ void print_bed_report(const couple::BedReport& r) {
                                   : std::string());
 }
 
+// What the run computes at its end (summary.json `metrics`).
+void print_metrics(const scene::MetricsSpec& metrics) {
+  if (!metrics.mixing_index) return;
+  const scene::MixingIndexSpec& mi = *metrics.mixing_index;
+  std::string counted = "every solid";
+  if (!mi.materials.empty()) {
+    counted.clear();
+    for (const auto& [name, where] : mi.materials) counted += (counted.empty() ? "" : ", ") + name;
+  }
+  fmt::print(
+      "metrics   mixing_index: {} space{} of {:g} x {:g} mm, {} x {} cells, the layer from "
+      "{:g} mm below {} up; counts {}\n",
+      mi.spaces.size(), mi.spaces.size() == 1 ? "" : "s", mi.length * 1e3, mi.width * 1e3,
+      mi.cells_along, mi.cells_across, mi.depth * 1e3,
+      mi.top ? fmt::format("z = {:g} m", *mi.top) : "the start surface", counted);
+  for (const scene::MixingSpaceSpec& sp : mi.spaces)
+    fmt::print("  space   {:<10} centred at x = {:g} m, y = {:g} m\n", sp.name, sp.x, sp.y);
+}
+
 }  // namespace
 
 int check_command(const RunOptions& opt) {
@@ -329,6 +350,7 @@ int check_command(const RunOptions& opt) {
     fmt::print("particles none (no bed in this scene)\n");
   }
   print_cost(m, std::move(bed));
+  print_metrics(m.scene.metrics);
   fmt::print("ok\n");
   return kExitOk;
 }
@@ -464,6 +486,26 @@ void check_resumable(const RunOptions& opt, const model::Model& m, const couple:
                                opt.resume, changes.size(), changes.size() == 1 ? "" : "s", list));
 }
 
+// The mixing index of the bed at the run's end (scene metrics.mixing_index): summary.json's
+// metrics, DIR/mixing_index_cells.csv and a top view per space (a failed picture is said,
+// the figures are kept).
+void write_mixing_index(const model::Model& m, const couple::Simulation& sim, const fs::path& out,
+                        Summary& summary) {
+  const couple::MixingResult r = couple::mixing_index_of(m, sim.bed(), sim.surface0());
+  post::Json metrics = post::Json::object();
+  couple::add_mixing_metrics(r, metrics);
+  summary.set_metrics(metrics);
+  couple::write_mixing_cells(r, (out / "mixing_index_cells.csv").string());
+  if (!m.scene.metrics.mixing_index->images) return;
+  try {
+    couple::write_mixing_views(r, sim.bed(), couple::particle_types(m, sim.bed()),
+                               (out / "mixing_index").string());
+  } catch (const render::RenderError& e) {
+    std::cerr << "tilth: warning: the mixing index's top views were not drawn: " << e.what()
+              << "\n";
+  }
+}
+
 }  // namespace
 
 int run_command(const RunOptions& opt) {
@@ -564,6 +606,7 @@ int run_command(const RunOptions& opt) {
                                out.string());
     return 128 + sig;
   }
+  if (m.scene.metrics.mixing_index) write_mixing_index(m, sim, out, summary);
   summary.write("complete");
   if (m.scene.output.report) write_report_of(out.string());
   for (const std::string& w : summary.warnings()) std::cerr << "tilth: warning: " << w << "\n";

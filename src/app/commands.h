@@ -47,7 +47,18 @@ struct ReportOptions {
   std::string folder;
 };
 
+// tilth photo-index IMAGE: the mixing index of a photographed frame (app/photo_command.cpp)
+struct PhotoIndexOptions {
+  std::string image;
+  std::string corners;    // "x1,y1,...,x4,y4" px, clockwise from the frame's top left
+  std::string marks;      // mask image: non-black pixels mark stained regions
+  std::string hsv, lab;   // instead of marks: "h0,s0,v0,h1,s1,v1" and "a0,b0,a1,b1" (8-bit)
+  std::string rectified;  // optional: write the rectified frame here
+  std::string mask_out;   // optional: write the wet mask here
+};
+
 int run_command(const RunOptions& options);
+int photo_index_command(const PhotoIndexOptions& options);
 int export_command(const ExportOptions& options);
 int report_command(const ReportOptions& options);
 int study_command(const StudyOptions& options);

@@ -105,6 +105,21 @@ int main(int argc, char** argv) {
   study->add_flag("--plan", sopt.plan,
                   "check the study against its scene and list its runs, without running them");
 
+  app::PhotoIndexOptions popt;
+  CLI::App* photo = cli.add_subcommand(
+      "photo-index", "the mixing index of a photographed sampling frame (JSON on stdout)");
+  photo->add_option("IMAGE", popt.image, "photo of the frame on the worked ground")->required();
+  photo
+      ->add_option("--corners", popt.corners,
+                   "x1,y1,...,x4,y4: the frame's inner corners in px, clockwise from top left")
+      ->required();
+  photo->add_option("--marks", popt.marks,
+                    "mask image, non-black where stained regions are marked");
+  photo->add_option("--hsv", popt.hsv, "instead of --marks: h0,s0,v0,h1,s1,v1 (OpenCV 8-bit)");
+  photo->add_option("--lab", popt.lab, "with --hsv: a0,b0,a1,b1 (OpenCV 8-bit, 128 neutral)");
+  photo->add_option("--rectified", popt.rectified, "write the rectified 1475 x 340 px frame here");
+  photo->add_option("--mask-out", popt.mask_out, "write the wet mask (white = wet) here");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -120,6 +135,7 @@ int main(int argc, char** argv) {
     if (study->parsed()) return app::study_command(sopt);
     if (export_cmd->parsed()) return app::export_command(eopt);
     if (report->parsed()) return app::report_command(repopt);
+    if (photo->parsed()) return app::photo_index_command(popt);
     return app::check_command(opt);
   } catch (const InputError& e) {
     std::cerr << e.what() << '\n';

@@ -25,6 +25,8 @@ class Summary {
                       double write_seconds);
   // A resumed run: the checkpoint it continued from and that checkpoint's time.
   void set_resumed(const std::string& path, double time);
+  // The published metrics the scene computes (summary.json `metrics`), set at the run's end.
+  void set_metrics(post::Json metrics) { json_["metrics"] = std::move(metrics); }
   // Rewrites the file atomically with `status` ("running", "complete", "failed").
   void write(const std::string& status, const std::string& message = "");
   // What the run should be read with (summary.json `warnings`), also for stderr.

@@ -80,6 +80,7 @@ class Simulation {
   const dem::State& bed() const { return *bed_; }
   dem::State& bed() { return *bed_; }
   const LinkWalls* walls() const { return walls_.get(); }
+  double surface0() const { return surface0_; }  // m, the bed's surface when the run started
   // The bonds (bed.bonds), or nullptr: none in the scene, or not formed yet.
   const dem::Bonds* bonds() const { return bonds_formed_ ? bonds_.get() : nullptr; }
 

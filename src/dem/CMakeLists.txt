@@ -11,7 +11,7 @@ add_library(tilth_dem model.cpp state.cpp state_io.cpp step.cpp timestep.cpp
   liquid/liquid.cpp liquid/liquid_parts.cpp
   bonds/bonds.cpp bonds/bond_form.cpp bonds/bond_timestep.cpp
   clumps/clump_template.cpp clumps/clumps.cpp clumps/clump_motion.cpp
-  bed/bed.cpp bed/factory.cpp bed/strew.cpp bed/tube.cpp)
+  bed/bed.cpp bed/factory.cpp bed/repose.cpp bed/strew.cpp bed/tube.cpp)
 target_link_libraries(tilth_dem PUBLIC tilth_core tilth_dem_mesh OpenMP::OpenMP_CXX
   PRIVATE tilth_warnings)
 # -fno-math-errno -fno-trapping-math: sqrt without the errno branch and selects instead of

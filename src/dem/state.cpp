@@ -1,5 +1,6 @@
 // Particle insertion and whole-state measures of dem::State.
 #include "dem/state.h"
+#include "dem/capacity_bytes.h"
 
 #include <limits>
 #include <numbers>
@@ -77,29 +78,23 @@ std::vector<const std::vector<double>*> State::optional_fields() const {
   return f;
 }
 
-namespace {
-template <class V>
-std::size_t cap(const V& v) {
-  return v.capacity() * sizeof(typename V::value_type);
-}
-}  // namespace
-
 State::Memory State::memory() const {
   Memory m;
   for (const auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
                         &radius, &mass, &inertia})
-    m.particles += cap(*v);
-  m.particles += cap(material) + cap(id);
+    m.particles += capacity_bytes(*v);
+  m.particles += capacity_bytes(material) + capacity_bytes(id);
   for (const auto* v : {&nl.spring, &nl.wsx, &nl.wsy, &nl.wsz, &nl.scratch})
-    m.neighbours += cap(*v);
-  m.neighbours += cap(nl.wall_w);
+    m.neighbours += capacity_bytes(*v);
+  m.neighbours += capacity_bytes(nl.wall_w);
   for (const auto* v : {&nl.row_start, &nl.nbr, &nl.slab_start, &nl.wall_p, &nl.cell_of,
                         &nl.cell_start, &nl.order, &nl.index_of_id, &nl.saved_a, &nl.saved_b})
-    m.neighbours += cap(*v);
-  m.neighbours += cap(nl.x0) + cap(nl.y0) + cap(nl.z0) + cap(nl.saved_s);
+    m.neighbours += capacity_bytes(*v);
+  m.neighbours += capacity_bytes(nl.x0) + capacity_bytes(nl.y0) + capacity_bytes(nl.z0) +
+                  capacity_bytes(nl.saved_s);
   // The optional per-particle fields: the liquid's (today the only ones).
-  for (const auto* v : optional_fields()) m.liquid += cap(*v);
-  m.clumps = cap(body) + clumps.bytes();
+  for (const auto* v : optional_fields()) m.liquid += capacity_bytes(*v);
+  m.clumps = capacity_bytes(body) + clumps.bytes();
   return m;
 }
 

@@ -6,3 +6,6 @@ target_include_directories(tilth_render PUBLIC ${TILTH_SOURCE_DIR}/src)
 target_compile_definitions(tilth_render PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(tilth_render PUBLIC tilth_core PRIVATE PkgConfig::OSMESA PNG::PNG
   tilth_warnings)
+# Why alone in a unity build: Renderer::Impl holds types of the file's anonymous namespace,
+# which GCC flags (-Wsubobject-linkage) once other files share the translation unit.
+set_source_files_properties(renderer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "scene/parse_bed.h"
+#include "scene/parse_metrics.h"
 #include "scene/parse_sources.h"
 #include "scene/spec.h"
 
@@ -199,6 +200,7 @@ SceneSpec parse_scene(const Document& doc) {
     throw InputError(root.map("machine").where("contacts"),
                      "machine.contacts needs a bed: section");
   if (auto g = root.optional_map("ground")) s.ground = read_ground(*g);
+  if (auto mr = root.optional_map("metrics")) s.metrics = read_metrics(*mr, s.bed);
   Reader out = root.map("output", false);
   s.output.log_every_where = out.where("log_every");
   s.output.log_every =

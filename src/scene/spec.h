@@ -12,6 +12,7 @@
 #include "core/vec.h"
 #include "scene/bed_spec.h"
 #include "scene/document.h"
+#include "scene/metrics_spec.h"
 
 namespace tilth::scene {
 
@@ -186,6 +187,7 @@ struct SceneSpec {
   std::optional<BedSpec> bed;          // absent: a machine without soil
   std::optional<GroundSpec> ground;
   OutputSpec output;
+  MetricsSpec metrics;  // what summary.json's `metrics` holds at the end
   // What the run should say but not refuse (summary.json `warnings`, and stderr).
   std::vector<std::string> warnings;
 };

@@ -72,8 +72,28 @@ SourceLocation override_place(const StudyFile& s, const std::string& origin) {
   return {s.file, 0, 0};
 }
 
-std::string response_problem(const std::string& path, const std::vector<std::string>& columns) {
-  if (kSummaryValues.count(path)) return "";
+// The summary's metrics (scene metrics:, docs/scene-format.md) a response may name.
+std::set<std::string> metric_values(const scene::MetricsSpec& metrics) {
+  std::set<std::string> v;
+  if (!metrics.mixing_index) return v;
+  v.insert({"metrics.mixing_index", "metrics.mixing_index_cv"});
+  for (const scene::MixingSpaceSpec& sp : metrics.mixing_index->spaces) {
+    v.insert("metrics.mixing_index_spaces." + sp.name);
+    v.insert("metrics.mixing_index_counts." + sp.name + ".wet");
+    v.insert("metrics.mixing_index_counts." + sp.name + ".dry");
+  }
+  return v;
+}
+
+std::string response_problem(const std::string& path, const std::vector<std::string>& columns,
+                             const std::set<std::string>& metrics) {
+  if (kSummaryValues.count(path) || metrics.count(path)) return "";
+  if (path.rfind("metrics.", 0) == 0) {
+    std::string list;
+    for (const std::string& m : metrics) list += (list.empty() ? "" : ", ") + m;
+    return metrics.empty() ? "the scene computes no metrics (scene metrics:)"
+                           : fmt::format("the scene's metrics are {}", list);
+  }
   const std::string sig = "signals.";
   if (path.rfind(sig, 0) == 0) {
     const std::string rest = path.substr(sig.size());
@@ -96,7 +116,8 @@ std::string response_problem(const std::string& path, const std::vector<std::str
       path.compare(path.size() - 9, 9, ".value_si") == 0)
     return "";
   return "summary.json has no such value (signals.NAME.STAT, run.wall_s, bed.surface_m, "
-         "time.dem_dt_s, params.NAME.value_si, ... : docs/scene-format.md, summary.json)";
+         "time.dem_dt_s, params.NAME.value_si, metrics.NAME, ... : docs/scene-format.md, "
+         "summary.json)";
 }
 
 // Descends `n` along `path`, taking at each level the longest key that is a prefix.
@@ -288,18 +309,22 @@ extern "C" void on_stop(int) { g_stop = 1; }
 
 void validate_against_scene(const StudyFile& s, const std::vector<Run>& runs) {
   std::vector<std::string> columns;
+  std::set<std::string> metrics;
   for (const Run& r : runs) {
     try {
       model::Model m = compile_run(s, r);
       couple::check_steady_signals(m);
-      if (r.index == 0) columns = couple::log_columns(m);
+      if (r.index == 0) {
+        columns = couple::log_columns(m);
+        metrics = metric_values(m.scene.metrics);
+      }
     } catch (const InputError& e) {
       throw InputError(override_place(s, e.where().file),
                        fmt::format("run {} ({}): {}", r.name, r.label(s), e.what()));
     }
   }
   for (const Response& resp : s.responses)
-    if (const std::string why = response_problem(resp.path, columns); !why.empty())
+    if (const std::string why = response_problem(resp.path, columns, metrics); !why.empty())
       throw InputError(resp.where,
                        fmt::format("responses.{}: '{}': {}", resp.name, resp.path, why));
 }

@@ -102,6 +102,11 @@ std::vector<std::string> check(const std::string& file, std::vector<std::string>
   return a;
 }
 
+// tilth photo-index on the small frame photo with its marks, corners as given.
+std::vector<std::string> photo(const std::string& corners) {
+  return {"photo-index", "frame_photo.png", "--corners", corners, "--marks", "frame_marks.png"};
+}
+
 std::vector<std::string> run(const std::string& file, std::vector<std::string> extra = {}) {
   std::vector<std::string> a{"run", file, "--out", "{out}"};
   a.insert(a.end(), extra.begin(), extra.end());
@@ -368,6 +373,69 @@ const std::vector<Case> kCases = {
      check("bed_dt_fraction_too_large.yaml", {"--set", "bed.dt=2 rayleigh"}),
      "--set bed.dt=2 rayleigh: error: ",
      {"'2 rayleigh': expected a fraction of the Rayleigh time"}},
+    {"nozzle_on_missing_link",
+     check("../../../scenes/m1_unit_spray.yaml", {"--set", "machine.nozzles.top.link=hopper"}),
+     "--set machine.nozzles.top.link=hopper: error: ",
+     {"link 'hopper' does not exist"}},
+    {"mixing_space_outside_bin",
+     check("mixing_space_outside_bin.yaml"),
+     "mixing_space_outside_bin.yaml:29:14: error: ",
+     {"metrics.mixing_index.spaces.a.x", "x = 0.05 .. 0.25 m, outside the bin's 0 .. 0.2 m"}},
+    {"mixing_space_across_outside_bin",
+     check("mixing_space_outside_bin.yaml", {"--set", "metrics.mixing_index.spaces.a.x=0.1m",
+                                             "--set", "metrics.mixing_index.spaces.a.y=0.18m"}),
+     "--set metrics.mixing_index.spaces.a.y=0.18m: error: ",
+     {"y = 0.13 .. 0.23 m, outside the bin's 0 .. 0.2 m"}},
+    {"mixing_without_liquid",
+     check("mixing_space_outside_bin.yaml", {"--set", "bed.liquid=~"}),
+     "mixing_space_outside_bin.yaml:29:7: error: ",
+     {"metrics.mixing_index.spaces", "the bed needs bed.liquid"}},
+    {"mixing_counts_the_liquid",
+     check("mixing_space_outside_bin.yaml", {"--set", "metrics.mixing_index.materials=[liquid]"}),
+     "--set metrics.mixing_index.materials=[liquid]: error: ",
+     {"'liquid' is the liquid: only solids are counted"}},
+    {"mixing_unknown_material",
+     check("mixing_space_outside_bin.yaml", {"--set", "metrics.mixing_index.materials=[clay]"}),
+     "--set metrics.mixing_index.materials=[clay]: error: ",
+     {"'clay' is not a bed material"}},
+    {"mixing_layer_below_floor",
+     check("mixing_space_outside_bin.yaml", {"--set", "metrics.mixing_index.spaces.a.x=0.1m",
+                                             "--set", "metrics.mixing_index.top=0.02m"}),
+     "mixing_space_outside_bin.yaml:25:12: error: ",
+     {"metrics.mixing_index.depth", "the layer reaches -0.03 m, below the bin's floor at 0 m"}},
+    {"photo_corners_outside",
+     photo("20,20,250,20,180,80,20,80"),
+     "--corners 20,20,250,20,180,80,20,80: error: ",
+     {"corner 2 (250, 20) is outside the 200 x 100 photo"}},
+    {"photo_corners_crossed",
+     photo("20,20,180,80,180,20,20,80"),
+     "--corners 20,20,180,80,180,20,20,80: error: ",
+     {"do not make a convex quadrilateral"}},
+    {"photo_corners_anticlockwise",
+     photo("20,20,20,80,180,80,180,20"),
+     "--corners 20,20,20,80,180,80,180,20: error: ",
+     {"anticlockwise"}},
+    {"photo_corners_malformed",
+     photo("20,20,x,20,180,80,20,80"),
+     "--corners 20,20,x,20,180,80,20,80: error: ",
+     {"'x' is not a number"}},
+    {"photo_corners_too_few",
+     photo("20,20,180,20"),
+     "--corners 20,20,180,20: error: ",
+     {"expected 8 comma-separated numbers, got 4"}},
+    {"photo_without_marks",
+     {"photo-index", "frame_photo.png", "--corners", "20,20,180,20,180,80,20,80"},
+     "frame_photo.png: error: ",
+     {"--marks MASK, or --hsv and --lab"}},
+    {"photo_not_an_image",
+     {"photo-index", "valid.yaml", "--corners", "20,20,180,20,180,80,20,80"},
+     "valid.yaml: error: ",
+     {"cannot read it as an image"}},
+    {"photo_marks_not_an_image",
+     {"photo-index", "frame_photo.png", "--corners", "20,20,180,20,180,80,20,80", "--marks",
+      "floating.urdf"},
+     "--marks floating.urdf: error: ",
+     {"cannot read it as an image"}},
     {"coarse_grain_liquid",
      check("coarse_grain_liquid.yaml"),
      "coarse_grain_liquid.yaml:22:17: error: ",
@@ -473,6 +541,22 @@ TEST(BadInputBase, ValidOverridesAreApplied) {
   // 90 r/min = 3 pi rad/s = 9.42478 rad/s.
   EXPECT_NE(o.out.find("at 9.42478 rad/s"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("end 0.02 s: 20 steps of 0.001 s"), std::string::npos) << o.out;
+}
+
+// The small frame photo (left half dye blue, right half soil brown, marks inside the blue)
+// gives an index near 1/2 on the 100 cells; the frame's edge rows blend with the grey
+// around it and count dry.
+TEST(BadInputBase, PhotoIndexPrintsItsJson) {
+  Outcome o = run_tilth(photo("19.5,19.5,179.5,19.5,179.5,79.5,19.5,79.5"), kBadInputDir);
+  ASSERT_TRUE(o.exited) << "signal " << o.signal;
+  EXPECT_EQ(o.code, 0) << o.err;
+  const auto at = o.out.find("\"index\": ");
+  ASSERT_NE(at, std::string::npos) << o.out;
+  const double index = std::stod(o.out.substr(at + 9));
+  EXPECT_GT(index, 0.48);
+  EXPECT_LT(index, 0.5);
+  EXPECT_NE(o.out.find("\"cells\": ["), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("\"grid\": [\n    20,\n    5\n  ]"), std::string::npos) << o.out;
 }
 
 TEST(BadInputBase, VersionAndHelpExitZero) {

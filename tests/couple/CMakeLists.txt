@@ -31,3 +31,5 @@ target_compile_definitions(paraview_test PRIVATE TILTH_PVPYTHON="${TILTH_PVPYTHO
 
 tilth_add_test(couple_checkpoint_test checkpoint_test.cpp)
 target_link_libraries(couple_checkpoint_test PRIVATE tilth_couple tilth_test_support)
+tilth_add_test(mixing_metric_test mixing_metric_test.cpp)
+target_link_libraries(mixing_metric_test PRIVATE tilth_couple tilth_test_support)

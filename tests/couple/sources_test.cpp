@@ -21,24 +21,19 @@ namespace {
 using testing::TempDir;
 
 // SPEC M1 soil and liquid agent in a small steel bin.
-const char* kWetBed = R"(
+// A function, not a global: the fixture's string is another file's global, initialised in
+// an order C++ leaves open.
+std::string wet_bed() {
+  return R"(
 bed:
   dt: 2.5e-4 s
   max_overlap: 0.5
-  materials:
-    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
-    liquid: {density: 1000 kg/m^3, shear_modulus: 1.0e4 Pa, poisson: 0.5}
-    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
-  pairs:
-    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
-    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
-    liquid-soil: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
-    liquid-liquid: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
-    liquid-steel: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
-  bin: {size: [0.3 m, 0.3 m, 0.3 m], material: steel}
+)" + testing::kM1WetSoilAndSteel +
+         R"(  bin: {size: [0.3 m, 0.3 m, 0.3 m], material: steel}
   fill: {material: soil, radius: 10 mm, height: 0.1 m, settle: {max_time: 0.3 s}}
   liquid: {material: liquid}
 )";
+}
 
 std::size_t column(const std::vector<std::string>& cols, const std::string& name) {
   for (std::size_t i = 0; i < cols.size(); ++i)
@@ -49,8 +44,8 @@ std::size_t column(const std::vector<std::string>& cols, const std::string& name
 
 TEST(Sources, RainFromAStreamSoaksInAndTheLiquidAccountBalances) {
   TempDir dir;
-  std::string path =
-      dir.write("rain.yaml", std::string("tilth: 1\ntime: {end: 0.6 s}\n") + kWetBed + R"(  sources:
+  std::string path = dir.write(
+      "rain.yaml", std::string("tilth: 1\ntime: {end: 0.6 s}\n") + wet_bed() + R"(  sources:
     rain:
       material: liquid
       radius: 5 mm
@@ -116,7 +111,7 @@ machine:
       window: {{joint: wheel, from: 0 deg, to: 120 deg}}
 output: {{log_every: 2.5e-4 s}}
 )",
-                            fmt::arg("bed", kWetBed),
+                            fmt::arg("bed", wet_bed()),
                             fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf")));
   model::Model m = testing::compile_scene(path, {{"bed.fill.settle.max_time", "0.05 s"}});
   couple::BedReport report;
@@ -173,7 +168,7 @@ machine:
   nozzles:
     spray: {{link: axle, material: liquid, position: [0, 0, {z} m], mass_rate: 0.03 kg/s, speed: 3 m/s}}
 )",
-                              fmt::arg("bed", kWetBed), fmt::arg("z", c.z),
+                              fmt::arg("bed", wet_bed()), fmt::arg("z", c.z),
                               fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf")));
     model::Model m = testing::compile_scene(path, {{"bed.fill.settle.max_time", "0.02 s"}});
     couple::BedReport report;

@@ -91,6 +91,11 @@ TEST(StudyFile, BadStudiesAreLocatedErrors) {
            "responses: {draft: signals.hitch.draft.mean}\n",
        "response_not_in_summary.yaml:5:20: error: responses.draft: 'signals.hitch.draft.mean': "
        "the scene's log has no such signal"},
+      {"metric_the_scene_lacks",
+       head + "vary: {time.end: [0.05 s]}\nreference: {time.end: 0.05 s}\n" +
+           "responses: {mix: metrics.mixing_index}\n",
+       "metric_the_scene_lacks.yaml:5:18: error: responses.mix: 'metrics.mixing_index': the "
+       "scene computes no metrics"},
       // A name past the system's limit is "no such file" (fuzz_study found it escaping).
       {"scene_name_too_long",
        "tilth_study: 1\nscene: " + std::string(5000, 'x') + ".yaml\n" +

@@ -25,6 +25,9 @@ class TempDir {
 // (two-space indent, ends with a newline), shared by the tests' inline scenes.
 extern const std::string kM1SoilAndSteel;
 
+// The same with SPEC M1's liquid agent (material `liquid`) and its pairs.
+extern const std::string kM1WetSoilAndSteel;
+
 // The repository root (for models/, meshes/, scenes/).
 std::string source_dir();
 

@@ -9,8 +9,6 @@ namespace tilth::meshgen {
 
 namespace {
 
-const std::string kMeshDir = "meshes/rigs/";
-
 // A cylinder along y (|y| <= width / 2) with its axis at (x, z), mm.
 TriMesh cylinder_y(double x, double z, double r, double width, int segments) {
   TriMesh m;
@@ -56,7 +54,7 @@ std::map<std::string, std::string> generate_bending_rig() {
       {&r.support_right, "bending_support_right.stl"},
       {&r.nose, "bending_nose.stl"}};
   for (const auto& [l, file] : parts)
-    files[kMeshDir + file] =
+    files[kRigMeshDir + file] =
         stl_bytes(l->mesh, "tilth rig part " + file + ", millimetres (tools/meshgen)");
   std::ostringstream o;
   o << "<?xml version=\"1.0\"?>\n"
@@ -78,10 +76,10 @@ std::map<std::string, std::string> generate_bending_rig() {
        "     Meshes in millimetres (scale 0.001), steel 7861 kg/m^3, inertials from the\n"
        "     meshes (docs/models/rigs.md). -->\n"
        "<robot name=\"three_point_bending\">\n";
-  link_xml(o, r.base, "../../" + kMeshDir + "bending_base.stl");
-  link_xml(o, r.support_left, "../../" + kMeshDir + "bending_support_left.stl");
-  link_xml(o, r.support_right, "../../" + kMeshDir + "bending_support_right.stl");
-  link_xml(o, r.nose, "../../" + kMeshDir + "bending_nose.stl");
+  link_xml(o, r.base, "../../" + kRigMeshDir + "bending_base.stl");
+  link_xml(o, r.support_left, "../../" + kRigMeshDir + "bending_support_left.stl");
+  link_xml(o, r.support_right, "../../" + kRigMeshDir + "bending_support_right.stl");
+  link_xml(o, r.nose, "../../" + kRigMeshDir + "bending_nose.stl");
   fixed_xml(o, "support_left_mount", "support_left");
   fixed_xml(o, "support_right_mount", "support_right");
   // Why effort and velocity: urdfdom requires them; tilth reads only lower and upper.

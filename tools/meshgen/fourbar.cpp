@@ -9,8 +9,6 @@ namespace tilth::meshgen {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 Pt2 dir(double ang) { return {std::cos(ang), std::sin(ang)}; }
 
 // Golden-section search for the maximum of f on [lo, hi] (f unimodal there).

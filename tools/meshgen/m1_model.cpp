@@ -10,7 +10,6 @@ namespace tilth::meshgen {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = 180.0 / kPi;
 
 // Frame: square tube along A->D (walls as four plates), a crossbar along y above A,

@@ -4,12 +4,17 @@
 
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "core/vec.h"
 
 namespace tilth::meshgen {
+
+inline constexpr double kPi = std::numbers::pi;
+// Where the rigs' meshes go, relative to the repository root (bending and test rigs).
+inline const std::string kRigMeshDir = "meshes/rigs/";
 
 // A point in the x-z plane (the mechanism plane); y is the extrusion axis.
 struct Pt2 {

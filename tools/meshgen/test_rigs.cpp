@@ -14,9 +14,7 @@ namespace tilth::meshgen {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kRad = kPi / 180.0;
-const std::string kMeshDir = "meshes/rigs/";
 const std::string kUrdfDir = "models/rigs/";
 
 // Axis-aligned box [x0, x1] x [y0, y1] x [z0, z1] (mm) as one closed shell.
@@ -133,8 +131,8 @@ std::string tine_urdf(const Rigs& r, const LinkPart& tine, const std::string& na
               num(r.s.tine_thick / 2) + " mm, y = +/-" + num(width / 2) +
               " mm. Couple link 'tine' to the bed.")
     << "<robot name=\"" << name << "\">\n";
-  link_xml(o, r.tine_frame, "../../" + kMeshDir + "tine_frame.stl");
-  link_xml(o, tine, "../../" + kMeshDir + stl);
+  link_xml(o, r.tine_frame, "../../" + kRigMeshDir + "tine_frame.stl");
+  link_xml(o, tine, "../../" + kRigMeshDir + stl);
   joint_xml(o, "tine_mount", "fixed", "frame", "tine", 0.0, 0.0);
   o << "</robot>\n";
   return o.str();
@@ -161,9 +159,9 @@ std::string press_urdf(const Rigs& r) {
            "     Zero pose: roller bottom at z = " +
            num(bottom) + " m in 'frame' (below its origin). Couple link 'roller' to the bed.")
     << "<robot name=\"press_roller\">\n";
-  link_xml(o, r.press_frame, "../../" + kMeshDir + "press_frame.stl");
-  link_xml(o, r.arm, "../../" + kMeshDir + "press_arm.stl");
-  link_xml(o, r.roller, "../../" + kMeshDir + "press_roller.stl");
+  link_xml(o, r.press_frame, "../../" + kRigMeshDir + "press_frame.stl");
+  link_xml(o, r.arm, "../../" + kRigMeshDir + "press_arm.stl");
+  link_xml(o, r.roller, "../../" + kRigMeshDir + "press_roller.stl");
   joint_xml(o, "arm_pivot", "revolute", "frame", "arm", 0.0, 0.0, s.arm_lower_deg * kRad,
             s.arm_upper_deg * kRad);
   joint_xml(o, "roller", "continuous", "arm", "roller", r.roller_x, r.roller_z);
@@ -178,7 +176,7 @@ std::string block_urdf(const Rigs& r) {
               " mm (x, y, z), one link 'block' (root), centred in x and y,\n"
               "     bottom face at z = 0 of the link origin. Couple link 'block' to the bed.")
     << "<robot name=\"block\">\n";
-  link_xml(o, r.block, "../../" + kMeshDir + "block.stl");
+  link_xml(o, r.block, "../../" + kRigMeshDir + "block.stl");
   o << "</robot>\n";
   return o.str();
 }
@@ -194,8 +192,8 @@ std::string wheel_urdf(const Rigs& r) {
               "     positive speed, v = omega R. Wheel bottom at z = -" +
               num(s.wheel_r * 1e-3) + " m. Couple link 'wheel' to the bed.")
     << "<robot name=\"wheel\">\n";
-  link_xml(o, r.axle, "../../" + kMeshDir + "wheel_axle.stl");
-  link_xml(o, r.wheel, "../../" + kMeshDir + "wheel.stl");
+  link_xml(o, r.axle, "../../" + kRigMeshDir + "wheel_axle.stl");
+  link_xml(o, r.wheel, "../../" + kRigMeshDir + "wheel.stl");
   joint_xml(o, "wheel", "continuous", "axle", "wheel", 0.0, 0.0);
   o << "</robot>\n";
   return o.str();
@@ -207,7 +205,7 @@ std::map<std::string, std::string> generate_rigs() {
   const Rigs r = build_rigs();
   std::map<std::string, std::string> files;
   auto stl = [&](const LinkPart& l, const std::string& file) {
-    files[kMeshDir + file] =
+    files[kRigMeshDir + file] =
         stl_bytes(l.mesh, "tilth rig part " + file + ", millimetres (tools/meshgen)");
   };
   stl(r.tine_frame, "tine_frame.stl");

@@ -14,7 +14,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bash tools/fuzz/configure.sh
-targets=(core_units_test core_byte_io_test post_test study_test dem_test dem_mesh_test
+targets=(core_units_test core_byte_io_test post_test study_test dem_test dem_mesh_test metrics_test photo_test
   mbd_joints_test mbd_primitives_test mbd_fourbar_test couple_checkpoint_test bed_file_test
   app_bad_input_test tilth)
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}" > /dev/null

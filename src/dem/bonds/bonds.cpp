@@ -7,17 +7,13 @@
 #include <cassert>
 #include <utility>
 
+#include "dem/capacity_bytes.h"
 #include "dem/clones.h"
 #include "dem/state_arrays.h"
 
 namespace tilth::dem {
 
 namespace {
-
-template <class V>
-std::size_t cap(const V& v) {
-  return v.capacity() * sizeof(typename V::value_type);
-}
 
 // Keeps the bonds for which keep[b] is non-zero, in order; returns how many went.
 std::size_t compact(Bonds& bonds, const std::vector<std::uint8_t>& keep) {
@@ -289,8 +285,10 @@ void scatter(State& s, const Bonds& bonds) {
 }  // namespace
 
 std::size_t Bonds::bytes() const {
-  return cap(params) + cap(constants) + cap(id_a) + cap(id_b) + cap(kind) + cap(history) + cap(ia) +
-         cap(ib) + map.bytes() + cap(load) + cap(intact);
+  return capacity_bytes(params) + capacity_bytes(constants) + capacity_bytes(id_a) +
+         capacity_bytes(id_b) + capacity_bytes(kind) + capacity_bytes(history) +
+         capacity_bytes(ia) + capacity_bytes(ib) + map.bytes() + capacity_bytes(load) +
+         capacity_bytes(intact);
 }
 
 double Bonds::energy() const {

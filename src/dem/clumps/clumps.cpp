@@ -1,13 +1,10 @@
 // Bookkeeping of dem::Clumps (clumps.h): memory, angular velocity, compaction.
 #include "dem/clumps/clumps.h"
+#include "dem/capacity_bytes.h"
 
 namespace tilth::dem {
 
 namespace {
-template <class V>
-std::size_t cap(const V& v) {
-  return v.capacity() * sizeof(typename V::value_type);
-}
 
 template <class V>
 void keep_only(V& v, const std::vector<std::uint8_t>& keep) {
@@ -19,8 +16,10 @@ void keep_only(V& v, const std::vector<std::uint8_t>& keep) {
 }  // namespace
 
 std::size_t Clumps::bytes() const {
-  return cap(id) + cap(templ) + cap(first) + cap(members) + cap(x) + cap(q) + cap(v) + cap(L) +
-         cap(mass) + cap(inertia) + cap(f) + cap(t) + map.bytes();
+  return capacity_bytes(id) + capacity_bytes(templ) + capacity_bytes(first) +
+         capacity_bytes(members) + capacity_bytes(x) + capacity_bytes(q) + capacity_bytes(v) +
+         capacity_bytes(L) + capacity_bytes(mass) + capacity_bytes(inertia) + capacity_bytes(f) +
+         capacity_bytes(t) + map.bytes();
 }
 
 Vec3 Clumps::omega(std::size_t c) const {

@@ -1,0 +1,77 @@
+#include "scene/parse_metrics.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace tilth::scene {
+
+namespace {
+
+// Half-open ranges a sampling space may span: inside the bin, in x and y.
+void check_inside_bin(Reader& sr, const MixingIndexSpec& m, const MixingSpaceSpec& s,
+                      const BedSpec& bed) {
+  const double x0 = s.x - 0.5 * m.length, x1 = s.x + 0.5 * m.length;
+  const double y0 = s.y - 0.5 * m.width, y1 = s.y + 0.5 * m.width;
+  // Why a tolerance: a space filling the bin exactly must not fail on the last digit.
+  const double tol = 1e-9;
+  if (x0 < bed.bin_lo.x() - tol || x1 > bed.bin_hi.x() + tol)
+    sr.fail("x", fmt::format("the space spans x = {:g} .. {:g} m, outside the bin's {:g} .. {:g} m",
+                             x0, x1, bed.bin_lo.x(), bed.bin_hi.x()));
+  if (y0 < bed.bin_lo.y() - tol || y1 > bed.bin_hi.y() + tol)
+    sr.fail("y", fmt::format("the space spans y = {:g} .. {:g} m, outside the bin's {:g} .. {:g} m",
+                             y0, y1, bed.bin_lo.y(), bed.bin_hi.y()));
+}
+
+MixingIndexSpec read_mixing_index(Reader r, const std::optional<BedSpec>& bed) {
+  MixingIndexSpec m;
+  m.where = r.where();
+  if (!bed) r.fail("spaces", "the mixing index counts a bed's particles: the scene needs a bed:");
+  if (!bed->liquid)
+    r.fail("spaces",
+           "the mixing index tells wet from dry particles by their liquid content: the bed "
+           "needs bed.liquid");
+  m.length = r.quantity_or("length", dim::kLength, m.length, Range::positive());
+  m.width = r.quantity_or("width", dim::kLength, m.width, Range::positive());
+  m.depth = r.quantity_or("depth", dim::kLength, m.depth, Range::positive());
+  if (r.has("top") && r.string("top") != "surface") m.top = r.quantity("top", dim::kLength);
+  m.cells_along = r.integer_or("cells_along", m.cells_along, 1, 10000);
+  m.cells_across = r.integer_or("cells_across", m.cells_across, 1, 10000);
+  m.materials = r.string_list("materials");
+  for (const auto& [name, where] : m.materials) {
+    const auto& mats = bed->materials;
+    const bool known = std::any_of(mats.begin(), mats.end(),
+                                   [&](const MaterialSpec& ms) { return ms.name == name; });
+    if (!known) throw InputError(where, fmt::format("'{}' is not a bed material", name));
+    if (name == bed->liquid->material)
+      throw InputError(where, fmt::format("'{}' is the liquid: only solids are counted", name));
+  }
+  m.images = r.boolean_or("images", m.images);
+  for (auto& [name, sr] : r.named_maps("spaces")) {
+    MixingSpaceSpec s;
+    s.name = name;
+    s.where = sr.where();
+    s.x = sr.quantity("x", dim::kLength);
+    s.y = sr.quantity_or("y", dim::kLength, 0.5 * (bed->bin_lo.y() + bed->bin_hi.y()));
+    check_inside_bin(sr, m, s, *bed);
+    sr.finish();
+    m.spaces.push_back(s);
+  }
+  if (m.spaces.empty()) r.fail("spaces", "give at least one sampling space (NAME: {x: ...})");
+  if (m.top && *m.top - m.depth < bed->bin_lo.z() - 1e-9)
+    r.fail("depth", fmt::format("the layer reaches {:g} m, below the bin's floor at {:g} m",
+                                *m.top - m.depth, bed->bin_lo.z()));
+  r.finish();
+  return m;
+}
+
+}  // namespace
+
+MetricsSpec read_metrics(Reader r, const std::optional<BedSpec>& bed) {
+  MetricsSpec m;
+  if (auto mi = r.optional_map("mixing_index")) m.mixing_index = read_mixing_index(*mi, bed);
+  r.finish();
+  return m;
+}
+
+}  // namespace tilth::scene
