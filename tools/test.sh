@@ -5,8 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-# The benchmarks are not tests: README command 1 builds them; here they would only cost time.
-cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DTILTH_WERROR=ON -DTILTH_BUILD_BENCH=OFF
+cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DTILTH_WERROR=ON
 cmake --build build-test -j"$(nproc)"
 # A fuzz smoke run: every input reader 2,000 times under ASan + UBSan, from the committed
 # corpus (docs/reliability.md); fails on any crash. Before ctest, whose summary ends the output.

@@ -86,9 +86,10 @@ void write_mixing_views(const MixingResult& r, const dem::State& bed,
   render::Renderer renderer;
   for (const MixingSpaceResult& s : r.spaces) {
     SpaceViewOptions o;
-    // 1 px per mm up to 2000 px along travel; the image has the space's aspect.
+    // 1 px per mm, at most 2000 px and at least 600 px along travel (room for the text);
+    // the image has the space's aspect.
     const double len = s.space.hi.x() - s.space.lo.x(), wid = s.space.hi.y() - s.space.lo.y();
-    const double px_per_m = std::min(1000.0, 2000.0 / len);
+    const double px_per_m = std::max(600.0 / len, std::min(1000.0, 2000.0 / len));
     o.width = std::max(64, static_cast<int>(std::lround(len * px_per_m)));
     o.height = std::max(32, static_cast<int>(std::lround(wid * px_per_m)));
     o.text = std::isnan(s.index.index)

@@ -38,13 +38,16 @@ MixingIndexSpec read_mixing_index(Reader r, const std::optional<BedSpec>& bed) {
   m.cells_along = r.integer_or("cells_along", m.cells_along, 1, 10000);
   m.cells_across = r.integer_or("cells_across", m.cells_across, 1, 10000);
   m.materials = r.string_list("materials");
-  for (const auto& [name, where] : m.materials) {
+  // Why not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  for (const auto& entry : m.materials) {
+    const std::string& name = entry.first;
     const auto& mats = bed->materials;
     const bool known = std::any_of(mats.begin(), mats.end(),
                                    [&](const MaterialSpec& ms) { return ms.name == name; });
-    if (!known) throw InputError(where, fmt::format("'{}' is not a bed material", name));
+    if (!known) throw InputError(entry.second, fmt::format("'{}' is not a bed material", name));
     if (name == bed->liquid->material)
-      throw InputError(where, fmt::format("'{}' is the liquid: only solids are counted", name));
+      throw InputError(entry.second,
+                       fmt::format("'{}' is the liquid: only solids are counted", name));
   }
   m.images = r.boolean_or("images", m.images);
   for (auto& [name, sr] : r.named_maps("spaces")) {
