@@ -118,6 +118,11 @@ class M1Unit : public ::testing::Test {
              "depth=50 mm",
              "--set",
              "output.checkpoint_every=50 ms",
+             // The scene's mixing-index space, made to fit the small bin.
+             "--set",
+             "metrics.mixing_index.length=0.3 m",
+             "--set",
+             "metrics.mixing_index.spaces.centre.x=0.35 m",
              "--threads",
              "1"};
     ASSERT_EQ(tilth(std::vector<std::string>{"prepare"} + args_, d).code, 0);

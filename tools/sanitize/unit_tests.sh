@@ -3,11 +3,12 @@
 # build-fuzz/, whose libraries tools/fuzz/run.sh has already built sanitized, and run by
 # ctest. Built and run: the test programs in `targets`, the engine's, the machine's and the
 # readers' unit tests (particles, contacts, neighbour lists, bonds, clumps, liquid, meshes,
-# Bullet joints, bed files, checkpoints' fingerprint, CSV and JSON, study files) and the
-# bad-input cases (the sanitized program on each malformed input); checkpoints' state
-# reader is fuzz_checkpoint's. Left out, to keep the test command well under 30 minutes
-# (the Release ctest runs them): the coupled-scene, rendering, report, study-runner and
-# resume programs, and, among the tests built, those in `heavy` (over 2 s each in Release).
+# Bullet joints, bed files, checkpoints' fingerprint, CSV and JSON, study files, the mixing
+# index and the photo index on its images) and the bad-input cases (the sanitized program
+# on each malformed input); checkpoints' state reader is fuzz_checkpoint's. Left out, to
+# keep the test command well under 30 minutes (the Release ctest runs them): the
+# coupled-scene, rendering, report, study-runner and resume programs, and, among the tests
+# built, those in `heavy` (over 2 s each in Release).
 # Any sanitizer report fails its test (leaks inside OSMesa are suppressed: lsan.supp says
 # why). Prints the ctest summary; exits non-zero when a test fails.
 #   bash tools/sanitize/unit_tests.sh
