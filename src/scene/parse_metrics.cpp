@@ -8,7 +8,7 @@ namespace tilth::scene {
 
 namespace {
 
-// Half-open ranges a sampling space may span: inside the bin, in x and y.
+// A sampling space must lie inside the bin, in x and y.
 void check_inside_bin(Reader& sr, const MixingIndexSpec& m, const MixingSpaceSpec& s,
                       const BedSpec& bed) {
   const double x0 = s.x - 0.5 * m.length, x1 = s.x + 0.5 * m.length;
@@ -37,6 +37,10 @@ MixingIndexSpec read_mixing_index(Reader r, const std::optional<BedSpec>& bed) {
   if (r.has("top") && r.string("top") != "surface") m.top = r.quantity("top", dim::kLength);
   m.cells_along = r.integer_or("cells_along", m.cells_along, 1, 10000);
   m.cells_across = r.integer_or("cells_across", m.cells_across, 1, 10000);
+  // Why a cap: each cell is a CSV row; a million is far past any grid a study uses.
+  if (static_cast<long>(m.cells_along) * m.cells_across > 1000000)
+    r.fail("cells_across",
+           fmt::format("{} x {} cells is more than a million", m.cells_along, m.cells_across));
   m.materials = r.string_list("materials");
   // Why not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
   for (const auto& entry : m.materials) {
