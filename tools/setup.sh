@@ -14,7 +14,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   gnuplot-nox libboost-dev
   # tilth photo-index: OpenCV's core, image processing and image files only (not the
-  # whole libopencv-dev, which brings VTK, Qt and the DNN modules).
+  # whole libopencv-dev: 49 packages more, Qt and the DNN modules among them).
   libopencv-imgproc-dev libopencv-imgcodecs-dev
   # The tests read tilth's ParaView files with ParaView itself (pvpython, headless under
   # Xvfb) and open its reports in headless Chromium.
