@@ -498,8 +498,7 @@ void write_mixing_index(const model::Model& m, const couple::Simulation& sim, co
   couple::write_mixing_cells(r, (out / "mixing_index_cells.csv").string());
   if (!m.scene.metrics.mixing_index->images) return;
   try {
-    couple::write_mixing_views(r, sim.bed(), couple::particle_types(m, sim.bed()),
-                               (out / "mixing_index").string());
+    couple::write_mixing_views(r, sim.bed(), (out / "mixing_index").string());
   } catch (const render::RenderError& e) {
     std::cerr << "tilth: warning: the mixing index's top views were not drawn: " << e.what()
               << "\n";

@@ -34,7 +34,7 @@ MixingResult mixing_index_of(const model::Model& model, const dem::State& bed, d
   const scene::MixingIndexSpec& spec = *model.scene.metrics.mixing_index;
   MixingResult r;
   r.top = spec.top.value_or(surface0);
-  const std::vector<metrics::ParticleType> type = particle_types(model, bed);
+  r.types = particle_types(model, bed);
   std::vector<double> indices;
   for (const scene::MixingSpaceSpec& s : spec.spaces) {
     MixingSpaceResult out;
@@ -46,7 +46,7 @@ MixingResult mixing_index_of(const model::Model& model, const dem::State& bed, d
                         std::numeric_limits<double>::infinity());
     out.space.cells_x = spec.cells_along;
     out.space.cells_y = spec.cells_across;
-    out.counts = metrics::count_cells(out.space, bed.x, bed.y, bed.z, type);
+    out.counts = metrics::count_cells(out.space, bed.x, bed.y, bed.z, r.types);
     out.index = metrics::mixing_index(out.counts);
     indices.push_back(out.index.index);
     r.spaces.push_back(std::move(out));

@@ -24,7 +24,8 @@ struct MixingSpaceResult {
 struct MixingResult {
   std::vector<MixingSpaceResult> spaces;
   metrics::IndexSpread spread;
-  double top = 0.0;  // m, the cover layer's top (its bottom is top - depth)
+  double top = 0.0;                          // m, the cover layer's top (its bottom is top - depth)
+  std::vector<metrics::ParticleType> types;  // of every particle of the bed, as counted
 };
 
 // Why a tolerance: a solid that never took liquid holds initial_content * mass, whose

@@ -79,9 +79,7 @@ render::Frame space_view(const MixingSpaceResult& space, double surface, const d
   return f;
 }
 
-void write_mixing_views(const MixingResult& r, const dem::State& bed,
-                        const std::vector<metrics::ParticleType>& types,
-                        const std::string& folder) {
+void write_mixing_views(const MixingResult& r, const dem::State& bed, const std::string& folder) {
   std::filesystem::create_directories(folder);
   render::Renderer renderer;
   for (const MixingSpaceResult& s : r.spaces) {
@@ -97,7 +95,7 @@ void write_mixing_views(const MixingResult& r, const dem::State& bed,
                  : fmt::format("{}: I = {:.3f} ({:g} wet, {:g} dry)", s.space.name, s.index.index,
                                s.index.wet, s.index.dry);
     SpaceViewArrays arrays;
-    const render::Frame f = space_view(s, r.top, bed, types, o, arrays);
+    const render::Frame f = space_view(s, r.top, bed, r.types, o, arrays);
     renderer.render_png(f, std::filesystem::path(folder) / (s.space.name + ".png"));
   }
 }

@@ -42,7 +42,6 @@ render::Frame space_view(const MixingSpaceResult& space, double surface, const d
                          const SpaceViewOptions& options, SpaceViewArrays& arrays);
 
 // DIR/mixing_index/NAME.png for every space, top-down, the index written on it.
-void write_mixing_views(const MixingResult& r, const dem::State& bed,
-                        const std::vector<metrics::ParticleType>& types, const std::string& folder);
+void write_mixing_views(const MixingResult& r, const dem::State& bed, const std::string& folder);
 
 }  // namespace tilth::couple

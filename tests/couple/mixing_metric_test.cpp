@@ -23,10 +23,7 @@ using testing::TempDir;
 std::string rain_scene() {
   return std::string(R"(tilth: 1
 time: {end: 0.45 s}
-bed:
-  dt: 2.5e-4 s
-  max_overlap: 0.5
-)") + testing::kM1WetSoilAndSteel +
+)") + testing::m1_wet_bed_head() +
          R"(  bin: {size: [0.3 m, 0.3 m, 0.3 m], material: steel}
   fill: {material: soil, radius: 10 mm, height: 0.1 m, settle: {max_time: 0.3 s}}
   liquid: {material: liquid}
@@ -116,8 +113,7 @@ TEST(MixingMetric, RainOnOneHalfWetsItsSpaceAndLeavesTheOtherDry) {
   }
   EXPECT_EQ(rows, 18);
   EXPECT_EQ(csv_wet, wet[0] + wet[1]);
-  couple::write_mixing_views(r, bed, couple::particle_types(m, bed),
-                             (dir.path() / "views").string());
+  couple::write_mixing_views(r, bed, (dir.path() / "views").string());
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "views" / "left.png"));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "views" / "right.png"));
 }

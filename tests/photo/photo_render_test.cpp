@@ -31,10 +31,7 @@ using testing::TempDir;
 std::string bed_scene() {
   return std::string(R"(tilth: 1
 time: {end: 0.1 s}
-bed:
-  dt: 2.5e-4 s
-  max_overlap: 0.5
-)") + testing::kM1WetSoilAndSteel +
+)") + testing::m1_wet_bed_head() +
          R"(  bin: {size: [0.62 m, 0.2 m, 0.3 m], material: steel}
   fill: {material: soil, radius: 10 mm, height: 0.19 m, settle: {max_time: 0.6 s}}
   liquid: {material: liquid}
@@ -123,7 +120,7 @@ TEST(PhotoRender, PhotoIndexMatchesTheSurfaceIndexOfTheSameBed) {
   }
   const couple::MixingResult volume = couple::mixing_index_of(m, *bed, surface);
   const couple::MixingSpaceResult& space = volume.spaces[0];
-  const auto types = couple::particle_types(m, *bed);
+  const auto& types = volume.types;
 
   // The surface index: the same cells, only the particles seen from straight above.
   std::vector<metrics::ParticleType> seen_types = types;
