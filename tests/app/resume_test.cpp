@@ -105,26 +105,13 @@ class M1Unit : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir;
     const fs::path d = dir_->path();
-    args_ = {tilth::testing::source_dir() + "/scenes/m1_unit_spray.yaml",
-             "--set",
-             "bed.bin.size=[0.7 m, 0.4 m, 0.3 m]",
-             "--set",
-             "bed.fill.height=0.12 m",
-             "--set",
-             "bed.fill.cube=50 mm",
-             "--set",
-             "bed.file=" + (d / "wet.tbed").string(),
-             "--set",
-             "depth=50 mm",
-             "--set",
-             "output.checkpoint_every=50 ms",
+    args_ = {tilth::testing::source_dir() + "/scenes/m1_unit_spray.yaml", "--set",
+             "bed.bin.size=[0.7 m, 0.4 m, 0.3 m]", "--set", "bed.fill.height=0.12 m", "--set",
+             "bed.fill.cube=50 mm", "--set", "bed.file=" + (d / "wet.tbed").string(), "--set",
+             "depth=50 mm", "--set", "output.checkpoint_every=50 ms",
              // The scene's mixing-index space, made to fit the small bin.
-             "--set",
-             "metrics.mixing_index.length=0.3 m",
-             "--set",
-             "metrics.mixing_index.spaces.centre.x=0.35 m",
-             "--threads",
-             "1"};
+             "--set", "metrics.mixing_index.length=0.3 m", "--set",
+             "metrics.mixing_index.spaces.centre.x=0.35 m", "--threads", "1"};
     ASSERT_EQ(tilth(std::vector<std::string>{"prepare"} + args_, d).code, 0);
     ASSERT_EQ(tilth(std::vector<std::string>{"run"} + args_ +
                         std::vector<std::string>{"--end", kEnd, "--out", (d / "straight").string()},

@@ -21,14 +21,8 @@ namespace {
 using testing::TempDir;
 
 // SPEC M1 soil and liquid agent in a small steel bin.
-// A function, not a global: the fixture's string is another file's global, initialised in
-// an order C++ leaves open.
 std::string wet_bed() {
-  return R"(
-bed:
-  dt: 2.5e-4 s
-  max_overlap: 0.5
-)" + testing::kM1WetSoilAndSteel +
+  return testing::m1_wet_bed_head() +
          R"(  bin: {size: [0.3 m, 0.3 m, 0.3 m], material: steel}
   fill: {material: soil, radius: 10 mm, height: 0.1 m, settle: {max_time: 0.3 s}}
   liquid: {material: liquid}

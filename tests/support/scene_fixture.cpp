@@ -15,7 +15,11 @@ const std::string kM1SoilAndSteel = R"(  materials:
     soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
 )";
 
-const std::string kM1WetSoilAndSteel = R"(  materials:
+std::string m1_wet_bed_head() {
+  return R"(bed:
+  dt: 2.5e-4 s
+  max_overlap: 0.5
+  materials:
     soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
     liquid: {density: 1000 kg/m^3, shear_modulus: 1.0e4 Pa, poisson: 0.5}
     steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
@@ -26,6 +30,7 @@ const std::string kM1WetSoilAndSteel = R"(  materials:
     liquid-liquid: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
     liquid-steel: {restitution: 0.01, friction: 0.01, rolling_friction: 0.01}
 )";
+}
 
 TempDir::TempDir() {
   std::random_device rd;

@@ -25,8 +25,11 @@ class TempDir {
 // (two-space indent, ends with a newline), shared by the tests' inline scenes.
 extern const std::string kM1SoilAndSteel;
 
-// The same with SPEC M1's liquid agent (material `liquid`) and its pairs.
-extern const std::string kM1WetSoilAndSteel;
+// The head of a bed section with SPEC M1's soil, liquid agent (material `liquid`) and steel
+// and their pairs, at SPEC M1's 2.5e-4 s and max_overlap 0.5 ("bed:" to the pairs; the
+// caller adds bin, fill and liquid). A function: a global string here would be read by other
+// files' globals before it is made.
+std::string m1_wet_bed_head();
 
 // The repository root (for models/, meshes/, scenes/).
 std::string source_dir();

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   h.fill_height = std::atof(argv[3]);
   h.seed = std::strtoull(argv[4], nullptr, 10);
   h.model.rolling = argc > 5 && std::string(argv[5]) == "edem" ? RollingModel::kEdem
-                                                                : RollingModel::kConstantTorque;
+                                                               : RollingModel::kConstantTorque;
   h.model.materials.push_back({"soil", 2300, 1.0e6, 0.38});
   h.model.pairs.push_back({0, 0, {0.37, 0.44, 0.12}});
   // 0.2 T_R; T_R = 0.8026 ms for R = 5 mm and proportional to R.
