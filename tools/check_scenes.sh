@@ -8,7 +8,11 @@
 #   --tilth PATH   the tilth program (default build/tilth)
 #   --short STEPS  stop each scene after STEPS base steps (DEM steps with a bed) instead of
 #                  its time.end: catches a scene that no longer loads or blows up early
-#                  (CI runs every scene this way, as the ctest tests scene_check.NAME)
+#                  (CI runs every scene this way, as the ctest tests scene_check.NAME).
+#                  A bed the scene prepares and saves is then prepared with each settling
+#                  stage cut to STEPS/3 run steps' time, into OUT_ROOT/NAME.tbed (the scene's own
+#                  saved bed is left alone): the fill, the density adjustment, the strews
+#                  and the bonds all run, but not the minutes of settling a full bed takes
 #   --out DIR      output root (default out/check_scenes)
 #   SCENE ...      scenes to run (default: scenes/*.yaml and scenes/bench/*.yaml)
 #
@@ -54,7 +58,8 @@ for scene in "${scenes[@]}"; do
   end="time.end"
   if [ -n "$short" ]; then
     # The base step from tilth check ("... 6000 steps of 0.00025 s ...").
-    dt="$("$tilth" check "$scene" 2>/dev/null | sed -n 's/^time .* steps of \([0-9.e+-]*\) s.*/\1/p' | head -n1)"
+    info="$("$tilth" check "$scene" 2>/dev/null)"
+    dt="$(sed -n 's/^time .* steps of \([0-9.e+-]*\) s.*/\1/p' <<<"$info" | head -n1)"
     if [ -z "$dt" ]; then
       printf '%-28s %5s  %s\n' "$name" "2" "tilth check failed:"
       "$tilth" check "$scene" 2>&1 | tail -n 3 | sed 's/^/    /'
@@ -63,6 +68,13 @@ for scene in "${scenes[@]}"; do
     fi
     end="$(awk -v n="$short" -v dt="$dt" 'BEGIN { printf "%.9g", n * dt }')"
     args+=(--end "$end")
+    # The full M1 bin settles for minutes on a clean clone (CI): a saved bed's settling is
+    # cut short, prepared aside so that no later run takes it for the settled one.
+    if grep -q '^  fill ' <<<"$info" && grep -q '^  file    ' <<<"$info" &&
+      ! grep -q '^  file    none' <<<"$info"; then
+      settle="$(awk -v n="$short" -v dt="$dt" 'BEGIN { printf "%.9g", (n / 3) * dt }')"
+      args+=(--set "bed.fill.settle.max_time=${settle}s" --set "bed.file=$out_root/$name.tbed")
+    fi
   fi
   start=$(date +%s.%N)
   "$tilth" "${args[@]}" >"$out_root/$name.log" 2>&1

@@ -1,8 +1,9 @@
 # The scenes check, shortened (issue 21): every committed scene (scenes/*.yaml,
 # scenes/bench/*.yaml) runs its first 300 base steps through tools/check_scenes.sh, so a
-# scene that no longer loads or blows up early fails CI. A scene's first run prepares its
-# bed (out/beds, as a user's first run would). The full check, every scene to its end, is
-# `tools/check_scenes.sh` by hand (hours).
+# scene that no longer loads or blows up early fails CI. A bed the scene prepares and saves
+# is prepared with its settling cut short, into the check's folder (tools/check_scenes.sh
+# --short says how). The full check, every scene to its end, is `tools/check_scenes.sh` by
+# hand (hours).
 file(GLOB tilth_scenes CONFIGURE_DEPENDS ${TILTH_SOURCE_DIR}/scenes/*.yaml
   ${TILTH_SOURCE_DIR}/scenes/bench/*.yaml)
 foreach(scene ${tilth_scenes})
@@ -10,6 +11,5 @@ foreach(scene ${tilth_scenes})
   add_test(NAME scene_check.${name}
     COMMAND bash ${TILTH_SOURCE_DIR}/tools/check_scenes.sh --tilth $<TARGET_FILE:tilth>
       --short 300 --out ${CMAKE_BINARY_DIR}/scene_check ${scene})
-  # The full M1 bin's preparation (632,700 spheres) takes minutes.
-  set_tests_properties(scene_check.${name} PROPERTIES TIMEOUT 1500 LABELS scenes)
+  set_tests_properties(scene_check.${name} PROPERTIES TIMEOUT 600 LABELS scenes)
 endforeach()
