@@ -85,9 +85,13 @@ void print_machine(const model::Model& m) {
     fmt::print("  joint   {:<16} {:<10} {} -> {}\n", j.name, joint_type(j), mc.links[j.parent].name,
                mc.links[j.child].name);
   for (const model::Drive& d : m.drives)
-    fmt::print("  drive   {:<16} joint {} at {:g} {} (limit {:g} {})\n", d.name,
+    fmt::print("  drive   {:<16} joint {} at {:g} {} (limit {:g} {}){}\n", d.name,
                mc.joints[d.joint].name, d.speed, mc.joints[d.joint].is_angular() ? "rad/s" : "m/s",
-               d.max_effort, mc.joints[d.joint].is_angular() ? "N*m" : "N");
+               d.max_effort, mc.joints[d.joint].is_angular() ? "N*m" : "N",
+               d.shaft < 0 ? "" : ", on the shaft: held at its start angle + speed * t");
+  for (const model::Shaft& s : m.shafts)
+    fmt::print("  shaft   {:<16} {} joints in phase; their total torque logged as {}.torque\n",
+               s.name, s.drives.size(), s.name);
   for (std::size_t i = 0; i < m.loops.size(); ++i) {
     const model::Loop& l = m.loops[i];
     fmt::print("  loop    {:<16} {} <-> {} (gap at start {:.3g} mm)\n", l.name,
@@ -102,8 +106,14 @@ void print_machine(const model::Model& m) {
                m.bed->dem->materials()[static_cast<std::size_t>(n.spray.material)].name,
                n.spray.speed, n.spray.pattern == dem::SprayPattern::kCone ? "cone" : "flat fan",
                n.spray.angle * 180.0 / std::numbers::pi,
-               n.window_joint < 0
-                   ? std::string("always open")
+               n.window_joint < 0 ? std::string("always open")
+               : n.encoder_counts > 0
+                   ? fmt::format("behind valve {}: open while the {}-count encoder on '{}' is in "
+                                 "[{}, {}) ({:.4g} .. {:.4g} deg)",
+                                 n.valve, n.encoder_counts,
+                                 mc.joints[static_cast<std::size_t>(n.window_joint)].name,
+                                 n.count_from, n.count_to, 360.0 * n.count_from / n.encoder_counts,
+                                 360.0 * n.count_to / n.encoder_counts)
                    : fmt::format("open while '{}' is in [{:g}, {:g}) deg",
                                  mc.joints[static_cast<std::size_t>(n.window_joint)].name,
                                  n.window_from * 180.0 / std::numbers::pi,

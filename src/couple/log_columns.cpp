@@ -24,6 +24,7 @@ std::vector<std::string> log_columns(const model::Model& model) {
     for (const model::Drive& d : model.drives)
       c.push_back(mc.joints[d.joint].name +
                   (mc.joints[d.joint].is_angular() ? ".torque" : ".force"));
+    for (const model::Shaft& s : model.shafts) c.push_back(s.name + ".torque");
     for (const char* h :
          {"hitch.position", "hitch.speed", "hitch.height", "hitch.draft", "hitch.vertical"})
       c.emplace_back(h);

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "metrics/surface_layer.h"
+
 namespace tilth::couple {
 
 std::vector<metrics::ParticleType> particle_types(const model::Model& model,
@@ -30,12 +32,22 @@ std::vector<metrics::ParticleType> particle_types(const model::Model& model,
   return type;
 }
 
+metrics::MixingIndex surface_index_of(const metrics::SamplingSpace& space, const dem::State& bed,
+                                      const std::vector<metrics::ParticleType>& types) {
+  std::vector<metrics::ParticleType> seen_types = types;
+  const std::vector<bool> seen = metrics::visible_from_above(space, kSurfacePixel, bed.x, bed.y,
+                                                             bed.z, bed.radius, types);
+  for (std::size_t i = 0; i < seen_types.size(); ++i)
+    if (!seen[i]) seen_types[i] = metrics::ParticleType::kIgnored;
+  return metrics::mixing_index(metrics::count_cells(space, bed.x, bed.y, bed.z, seen_types));
+}
+
 MixingResult mixing_index_of(const model::Model& model, const dem::State& bed, double surface0) {
   const scene::MixingIndexSpec& spec = *model.scene.metrics.mixing_index;
   MixingResult r;
   r.top = spec.top.value_or(surface0);
   r.types = particle_types(model, bed);
-  std::vector<double> indices;
+  std::vector<double> indices, surface_indices;
   for (const scene::MixingSpaceSpec& s : spec.spaces) {
     MixingSpaceResult out;
     out.space.name = s.name;
@@ -48,10 +60,13 @@ MixingResult mixing_index_of(const model::Model& model, const dem::State& bed, d
     out.space.cells_y = spec.cells_across;
     out.counts = metrics::count_cells(out.space, bed.x, bed.y, bed.z, r.types);
     out.index = metrics::mixing_index(out.counts);
+    out.surface = surface_index_of(out.space, bed, r.types);
     indices.push_back(out.index.index);
+    surface_indices.push_back(out.surface.index);
     r.spaces.push_back(std::move(out));
   }
   r.spread = metrics::index_spread(indices);
+  r.surface_spread = metrics::index_spread(surface_indices);
   return r;
 }
 
@@ -69,6 +84,10 @@ void add_mixing_metrics(const MixingResult& r, post::Json& metrics) {
   metrics["mixing_index_spaces"] = by_space;
   metrics["mixing_index_cv"] = r.spread.cv;
   metrics["mixing_index_counts"] = counts;
+  post::Json surface = post::Json::object();
+  for (const MixingSpaceResult& s : r.spaces) surface[s.space.name] = s.surface.index;
+  metrics["mixing_index_surface"] = r.surface_spread.mean;
+  metrics["mixing_index_surface_spaces"] = surface;
 }
 
 void write_mixing_cells(const MixingResult& r, const std::string& path) {

@@ -208,6 +208,11 @@ std::vector<double> Simulation::sample() const {
     }
     for (std::size_t d = 0; d < model_.drives.size(); ++d)
       v.push_back(mbd_->drive_effort(static_cast<int>(d)));
+    for (const model::Shaft& s : model_.shafts) {
+      double total = 0.0;
+      for (int d : s.drives) total += mbd_->drive_effort(d);
+      v.push_back(total);
+    }
     v.push_back(mbd_->hitch_position());
     v.push_back(mbd_->hitch_speed());
     v.push_back(mbd_->hitch_height());

@@ -70,9 +70,15 @@ std::size_t Sources::emit_nozzles(dem::State& bed, const mbd::Multibody& machine
     pose.fan_axis = ls.pose.linear() * nm.fan_axis;
     // The nozzle point moves with the link: v_com + w x (p - com).
     pose.velocity = ls.v + ls.w.cross(pose.position - ls.com);
-    pose.open =
-        nm.window_joint < 0 || dem::angle_window_open(machine.joint_position(nm.window_joint),
-                                                      nm.window_from, nm.window_to);
+    if (nm.window_joint < 0)
+      pose.open = true;
+    else if (nm.encoder_counts > 0)
+      pose.open = dem::count_window_open(
+          dem::encoder_count(machine.joint_position(nm.window_joint), nm.encoder_counts),
+          nm.encoder_counts, nm.count_from, nm.count_to);
+    else
+      pose.open = dem::angle_window_open(machine.joint_position(nm.window_joint), nm.window_from,
+                                         nm.window_to);
     if (walls)
       check_orifice_clear(model_, nm, pose.position, nm.spray.size.largest(), *walls, bed.time);
     made += nozzles_[k].emit(bed, pose, dt);

@@ -339,6 +339,15 @@ void Multibody::step() {
     double tau = -p.stiffness * (mb.getJointPos(bl) - p.rest) - p.damping * mb.getJointVel(bl);
     mb.addJointTorque(bl, tau);
   }
+  // A shaft's joints are held at start angle + speed * t: a velocity target alone would let
+  // their phases drift apart under unequal loads. Bullet's servo asks for the speed plus
+  // (target - angle) / dt, so the target is the angle due at the step's start.
+  for (std::size_t i = 0; i < I.drive_motors.size(); ++i) {
+    const model::Drive& d = model_.drives[i];
+    if (d.shaft < 0) continue;
+    I.drive_motors[i]->setPositionTarget(model_.q0[d.joint] + d.speed * time_, 1.0);
+    I.drive_motors[i]->setVelocityTarget(d.speed, 1.0);
+  }
   // maxSubSteps = 0: one step of exactly dt.
   I.world->stepSimulation(dt, 0, dt);
   mb.forwardKinematics(I.scratch_q, I.scratch_v);

@@ -2,6 +2,7 @@
 #include <numbers>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "model/model.h"
 
@@ -119,21 +120,54 @@ void check_passive_stability(const Model& m, const PassiveJoint& p, const scene:
                            0.5 * inertia / p.damping));
 }
 
+// A nozzle behind a valve of machine.valves: its encoder joint and count window.
+void valve_of_nozzle(const Model& m, const scene::MachineSpec& ms, const scene::NozzleSpec& nz,
+                     NozzleModel& nm) {
+  std::vector<std::string> names;
+  for (const scene::ValveSetSpec& set : ms.valves)
+    for (const scene::ValveSpec& v : set.valves) {
+      names.push_back(v.name);
+      if (v.name != nz.valve) continue;
+      nm.window_joint = joint_or_fail(m.machine, set.joint, set.joint_where);
+      if (!m.machine.joints[static_cast<std::size_t>(nm.window_joint)].is_angular())
+        throw InputError(set.joint_where,
+                         fmt::format("valves.{}: encoder joint '{}' must turn (it counts the "
+                                     "angle)",
+                                     set.name, set.joint));
+      nm.encoder_counts = set.counts;
+      nm.count_from = v.from;
+      nm.count_to = v.to;
+      nm.valve = set.name + "." + v.name;
+      return;
+    }
+  throw InputError(
+      nz.valve_where,
+      fmt::format("nozzle '{}': no valve '{}' in machine.valves{}", nz.name, nz.valve,
+                  names.empty() ? std::string(" (there are none)")
+                                : fmt::format(" (valves: {})", fmt::join(names, ", "))));
+}
+
 // The machine half of the Model: URDF, drives, passive joints, loops, start state.
 void compile_machine(Model& m, const scene::SceneSpec& s) {
   m.machine = load_urdf(s.machine->urdf);
   const Machine& mc = m.machine;
 
   std::vector<bool> driven(mc.joints.size(), false);
-  for (const scene::DriveSpec& d : s.machine->drives) {
+  // One drive per joint; a shaft's joints each get one, all at the shaft's speed.
+  auto add_drive = [&](const scene::DriveSpec& d, const std::string& joint,
+                       const SourceLocation& where, int shaft) {
     Drive drive;
     drive.name = d.name;
-    drive.joint = joint_or_fail(mc, d.joint, d.joint_where);
+    drive.shaft = shaft;
+    drive.joint = joint_or_fail(mc, joint, where);
     const Joint& j = mc.joints[drive.joint];
     if (driven[drive.joint])
-      throw InputError(d.joint_where, fmt::format("joint '{}' already has a drive", j.name));
+      throw InputError(where, fmt::format("joint '{}' already has a drive", j.name));
     driven[drive.joint] = true;
     check_kind(j, d.speed, dim::kAngularVelocity, dim::kVelocity, "drive speed", d.speed_where);
+    if (shaft >= 0 && !j.is_angular())
+      throw InputError(
+          where, fmt::format("joint '{}' of shaft '{}' is not a revolute joint", j.name, d.name));
     drive.speed = d.speed.value;
     if (d.max_effort) {
       check_kind(j, *d.max_effort, dim::kTorque, dim::kForce,
@@ -144,6 +178,25 @@ void compile_machine(Model& m, const scene::SceneSpec& s) {
       drive.max_effort = 1e9;
     }
     m.drives.push_back(drive);
+  };
+  for (const scene::DriveSpec& d : s.machine->drives) {
+    if (d.shaft_joints.empty()) {
+      add_drive(d, d.joint, d.joint_where, -1);
+      continue;
+    }
+    // The shaft's total is logged as NAME.torque: a joint of that name would log the same.
+    for (const Joint& j : mc.joints)
+      if (j.name == d.name)
+        throw InputError(d.joint_where,
+                         fmt::format("shaft '{}' has the name of a joint; its total torque is "
+                                     "logged as '{}.torque': name the shaft differently",
+                                     d.name, d.name));
+    Shaft shaft{d.name, {}};
+    for (const auto& [joint, where] : d.shaft_joints) {
+      shaft.drives.push_back(static_cast<int>(m.drives.size()));
+      add_drive(d, joint, where, static_cast<int>(m.shafts.size()));
+    }
+    m.shafts.push_back(std::move(shaft));
   }
 
   for (int ji = 0; ji < static_cast<int>(mc.joints.size()); ++ji)
@@ -282,6 +335,7 @@ Model compile(const scene::SceneSpec& s) {
         nm.window_from = nz.window_from;
         nm.window_to = nz.window_to;
       }
+      if (!nz.valve.empty()) valve_of_nozzle(m, *s.machine, nz, nm);
       nm.spray.material = m.bed->dem->material_index(nz.material);
       nm.spray.size = {nz.radius, nz.radius_sd};
       nm.spray.mass_rate = nz.mass_rate;

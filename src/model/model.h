@@ -18,6 +18,15 @@ struct Drive {
   int joint = -1;           // index into Machine::joints
   double speed = 0.0;       // rad/s or m/s
   double max_effort = 0.0;  // N*m or N
+  // On a shaft (DriveSpec::shaft_joints): held at its start angle + speed * t, not only at
+  // the speed, so that the joints keep their phases; index into Model::shafts, or -1.
+  int shaft = -1;
+};
+
+// A drive's shaft: its joints' drives (indices into Model::drives); logged as their sum.
+struct Shaft {
+  std::string name;
+  std::vector<int> drives;
 };
 
 struct PassiveJoint {
@@ -48,6 +57,11 @@ struct NozzleModel {
   Vec3 fan_axis = Vec3::UnitY();              // link frame
   int window_joint = -1;                      // -1: always open
   double window_from = 0.0, window_to = 0.0;  // rad
+  // A valve of machine.valves: open while the encoder on window_joint counts in
+  // [count_from, count_to) of encoder_counts per turn; 0: the angle window above.
+  int encoder_counts = 0;
+  int count_from = 0, count_to = 0;
+  std::string valve;
   dem::NozzleSpec spray;
 };
 
@@ -55,6 +69,7 @@ struct Model {
   scene::SceneSpec scene;
   Machine machine;
   std::vector<Drive> drives;
+  std::vector<Shaft> shafts;
   std::vector<PassiveJoint> passive;
   std::vector<Loop> loops;
   Iso3 root_start = Iso3::Identity();  // world pose of the root link at t = 0

@@ -36,8 +36,16 @@ TimeSpec read_time(Reader r) {
 DriveSpec read_drive(const std::string& name, Reader r) {
   DriveSpec d;
   d.name = name;
-  d.joint = r.string_or("joint", name);
-  d.joint_where = r.has("joint") ? r.where("joint") : r.where();
+  if (r.has("joints")) {
+    if (r.has("joint")) r.fail("joints", "give joint (one) or joints (a shaft), not both");
+    d.shaft_joints = r.string_list("joints");
+    if (d.shaft_joints.size() < 2)
+      r.fail("joints", "a shaft has at least two joints (one joint: give joint)");
+    d.joint_where = r.where("joints");
+  } else {
+    d.joint = r.string_or("joint", name);
+    d.joint_where = r.has("joint") ? r.where("joint") : r.where();
+  }
   d.speed = r.quantity_of("speed", {dim::kAngularVelocity, dim::kVelocity});
   d.speed_where = r.where("speed");
   if (r.has("max_torque") && r.has("max_force"))
@@ -124,6 +132,7 @@ MachineSpec read_machine(Reader r) {
     m.contacts.push_back(c);
   }
   for (auto& [name, nr] : r.named_maps("nozzles")) m.nozzles.push_back(read_nozzle(name, nr));
+  for (auto& [name, vr] : r.named_maps("valves")) m.valves.push_back(read_valve_set(name, vr));
   m.hitch = read_hitch(r.map("hitch", false));
   r.finish();
   return m;

@@ -1,7 +1,13 @@
-// bed.sources and machine.nozzles of a scene -> SourceSpec, NozzleSpec.
+// bed.sources, machine.nozzles and machine.valves of a scene -> SourceSpec, NozzleSpec,
+// ValveSetSpec.
 #include "scene/parse_sources.h"
 
+#include <string>
+#include <vector>
+
 #include <fmt/format.h>
+
+#include "core/error.h"
 
 namespace tilth::scene {
 
@@ -65,6 +71,12 @@ NozzleSpec read_nozzle(const std::string& name, Reader r) {
   if (3.0 * n.radius_sd >= n.radius)
     r.fail("radius_sd", "must be below a third of the radius (sizes are cut at 3 sd)");
   n.speed = r.quantity("speed", dim::kVelocity, Range::non_negative());
+  if (r.has("window") && r.has("valve"))
+    r.fail("valve", "give a window or a valve (machine.valves), not both");
+  if (r.has("valve")) {
+    n.valve = r.string("valve");
+    n.valve_where = r.where("valve");
+  }
   if (auto w = r.optional_map("window")) {
     n.window_joint = w->string("joint");
     n.window_where = w->where("joint");
@@ -75,6 +87,64 @@ NozzleSpec read_nozzle(const std::string& name, Reader r) {
   n.seed = static_cast<std::uint64_t>(r.integer_or("seed", 1, 0, 2147483647));
   r.finish();
   return n;
+}
+
+ValveSetSpec read_valve_set(const std::string& name, Reader r) {
+  ValveSetSpec s;
+  s.name = name;
+  s.where = r.where();
+  auto enc = r.map("encoder");
+  s.joint = enc.string("joint");
+  s.joint_where = enc.where("joint");
+  if (!enc.has("counts")) enc.fail("counts", "missing: the encoder's counts per turn");
+  s.counts = enc.integer_or("counts", 0, 2, 1000000);
+  enc.finish();
+  if (!r.has("windows")) r.fail("windows", "missing: each valve's window in encoder counts");
+  const SourceLocation windows_where = r.where("windows");
+  for (auto& [valve, w] : r.named_maps("windows")) {
+    ValveSpec v{valve, w.where(), 0, 0};
+    for (const char* key : {"from", "to"})
+      if (!w.has(key)) w.fail(key, "missing: the window's encoder counts are [from, to)");
+    v.from = w.integer_or("from", 0, 0, s.counts);
+    v.to = w.integer_or("to", 0, 0, s.counts);
+    if (v.from % s.counts == v.to % s.counts)
+      w.fail("to",
+             "the window is empty or the whole turn (from = to modulo counts); a valve "
+             "always open needs no window");
+    w.finish();
+    s.valves.push_back(v);
+  }
+  r.finish();
+  if (s.valves.empty()) throw InputError(windows_where, "no valve in the set");
+  // Why: SPEC M1's valves take turns; a count in no window shuts every nozzle of the set,
+  // one in two windows opens two valves at once.
+  std::vector<int> cover(static_cast<std::size_t>(s.counts), 0);
+  std::vector<std::string> first(static_cast<std::size_t>(s.counts));
+  for (const ValveSpec& v : s.valves)
+    for (int c = v.from; c % s.counts != v.to % s.counts; ++c) {
+      const auto k = static_cast<std::size_t>(c % s.counts);
+      if (cover[k]++ == 1)
+        throw InputError(
+            v.where,
+            fmt::format("machine.valves.{}: the windows do not tile the turn: "
+                        "count {} ({:.4g} deg) is in the windows of '{}' "
+                        "and '{}'",
+                        name, k, 360.0 * static_cast<double>(k) / s.counts, first[k], v.name));
+      first[k] = v.name;
+    }
+  for (std::size_t k = 0; k < cover.size(); ++k)
+    if (cover[k] == 0) {
+      std::size_t end = k;
+      while (end + 1 < cover.size() && cover[end + 1] == 0) ++end;
+      throw InputError(
+          windows_where,
+          fmt::format("machine.valves.{}: the windows do not tile the turn of {} counts: "
+                      "counts {} .. {} ({:.4g} .. {:.4g} deg) are in no window, "
+                      "where every valve of the set would be shut",
+                      name, s.counts, k, end, 360.0 * static_cast<double>(k) / s.counts,
+                      360.0 * static_cast<double>(end + 1) / s.counts));
+    }
+  return s;
 }
 
 }  // namespace tilth::scene

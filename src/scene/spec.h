@@ -32,6 +32,9 @@ struct DriveSpec {
   std::string name;
   std::string joint;
   SourceLocation joint_where;
+  // A shaft: several joints keyed to one rigid shaft turning at `speed`, each held at its
+  // start angle + speed * t (their phases are in the URDF's joint frames). Empty: `joint`.
+  std::vector<std::pair<std::string, SourceLocation>> shaft_joints;
   Quantity speed;  // rad/s (revolute) or m/s (prismatic), checked against the joint
   SourceLocation speed_where;
   std::optional<Quantity> max_effort;  // N*m (max_torque) or N (max_force)
@@ -101,7 +104,27 @@ struct NozzleSpec {
   std::string window_joint;          // empty: always open
   SourceLocation window_where;
   double window_from = 0.0, window_to = 0.0;  // rad
+  std::string valve;                          // a valve of machine.valves (instead of a window)
+  SourceLocation valve_where;
   std::uint64_t seed = 1;
+};
+
+// machine.valves.SET: valves switched in turn by an encoder on a joint (SPEC M1: a
+// 2000-count encoder on the crank, one 120 deg window per valve). Each valve is open while
+// the count (angle / turn * counts, modulo counts) is in [from, to) (from > to: across the
+// zero); the windows of a set tile the turn, so exactly one valve is open at any angle.
+struct ValveSpec {
+  std::string name;
+  SourceLocation where;
+  int from = 0, to = 0;  // encoder counts
+};
+struct ValveSetSpec {
+  std::string name;
+  SourceLocation where;
+  std::string joint;
+  SourceLocation joint_where;
+  int counts = 0;  // per turn
+  std::vector<ValveSpec> valves;
 };
 
 struct MachineSpec {
@@ -119,6 +142,7 @@ struct MachineSpec {
   std::vector<LoopSpec> loops;
   std::vector<ContactSpec> contacts;
   std::vector<NozzleSpec> nozzles;
+  std::vector<ValveSetSpec> valves;
   HitchSpec hitch;
 };
 

@@ -86,6 +86,15 @@ TEST(MixingMetric, RainOnOneHalfWetsItsSpaceAndLeavesTheOtherDry) {
   EXPECT_GT(r.spaces[0].index.index, 0.0);
   EXPECT_LT(r.spaces[0].index.index, 1.0);
   EXPECT_NEAR(r.spread.mean, 0.5 * r.spaces[0].index.index, 1e-15);
+  // The surface index counts the particles seen from above only (of this thin layer, most
+  // are); the right's surface stays all dry.
+  std::printf("left surface: %g wet, %g dry, I = %.4f\n", r.spaces[0].surface.wet,
+              r.spaces[0].surface.dry, r.spaces[0].surface.index);
+  EXPECT_GT(r.spaces[0].surface.wet, 0.0);
+  EXPECT_LE(r.spaces[0].surface.wet, wet[0]);
+  EXPECT_LE(r.spaces[0].surface.dry, dry[0]);
+  EXPECT_EQ(r.spaces[1].surface.wet, 0.0);
+  EXPECT_EQ(r.spaces[1].surface.index, 0.0);
 
   // The outputs: metrics in summary form, one CSV row per sub-cell, a picture per space.
   post::Json metrics = post::Json::object();
@@ -93,6 +102,8 @@ TEST(MixingMetric, RainOnOneHalfWetsItsSpaceAndLeavesTheOtherDry) {
   const std::string json = metrics.dump();
   EXPECT_NE(json.find("\"mixing_index_spaces\""), std::string::npos) << json;
   EXPECT_NE(json.find("\"mixing_index_cv\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"mixing_index_surface\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"mixing_index_surface_spaces\""), std::string::npos) << json;
   const std::string csv = (dir.path() / "cells.csv").string();
   couple::write_mixing_cells(r, csv);
   std::ifstream in(csv);

@@ -3,6 +3,7 @@
 // crank-angle window (machine.nozzles) sprays rate x open time.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -133,6 +134,75 @@ output: {{log_every: 2.5e-4 s}}
   EXPECT_LT(owed, 0.03 * 0.30);
   EXPECT_LE(mass, owed + 1e-12);
   EXPECT_GT(mass, owed - drop);
+}
+
+// SPEC M1's bottom valves: three nozzles behind the three valves of a 2000-count encoder on
+// the wheel (windows 0-667-1334-2000 counts); each sprays its rate while the encoder's count,
+// read at the step's start, is in its window, and since the windows tile the turn the three
+// together spray as one nozzle always open.
+TEST(Sources, ValvesOfAnEncoderSetSprayInTurnAsOneNozzleAlwaysOpen) {
+  TempDir dir;
+  std::string nozzles;
+  for (int v = 1; v <= 3; ++v)
+    nozzles += fmt::format(
+        "    spray_{0}: {{link: axle, material: liquid, position: [{1} m, 0, -0.25 m], "
+        "pattern: cone, angle: 30 deg, mass_rate: 0.03 kg/s, radius: 5 mm, speed: 3 m/s, "
+        "valve: valve_{0}, seed: {0}}}\n",
+        v, 0.05 * (v - 2));
+  std::string path =
+      dir.write("valves.yaml",
+                fmt::format(R"(tilth: 1
+time: {{end: 0.5 s}}
+{bed}
+machine:
+  urdf: {urdf}
+  position: [0.15 m, 0.15 m, 0.6 m]
+  hitch: {{speed: 0 m/s, vertical: held}}
+  drives: {{wheel: {{joint: wheel, speed: 180 rpm}}}}
+  valves:
+    bottom:
+      encoder: {{joint: wheel, counts: 2000}}
+      windows:
+        valve_1: {{from: 0, to: 667}}
+        valve_2: {{from: 667, to: 1334}}
+        valve_3: {{from: 1334, to: 2000}}
+  nozzles:
+{nozzles}output: {{log_every: 2.5e-4 s}}
+)",
+                            fmt::arg("bed", wet_bed()), fmt::arg("nozzles", nozzles),
+                            fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf")));
+  model::Model m = testing::compile_scene(path, {{"bed.fill.settle.max_time", "0.05 s"}});
+  couple::BedReport report;
+  couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+  const auto& c = sim.columns();
+  const std::array<int, 4> edges{0, 667, 1334, 2000};
+  std::array<double, 3> owed{};
+  double prev_t = -1.0, prev_angle = 0.0;
+  std::vector<double> last;
+  sim.on_row = [&](const std::vector<double>& row) {
+    if (prev_t >= 0.0) {
+      const int count = dem::encoder_count(prev_angle, 2000);
+      for (std::size_t v = 0; v < 3; ++v)
+        if (count >= edges[v] && count < edges[v + 1]) owed[v] += 0.03 * (row[0] - prev_t);
+    }
+    prev_t = row[0];
+    prev_angle = row[column(c, "wheel.angle")];
+    last = row;
+  };
+  sim.advance(0.5);
+  const double drop = 1000.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(0.005, 3);
+  double total = 0.0;
+  for (std::size_t v = 0; v < 3; ++v) {
+    const double mass = last[column(c, fmt::format("source.spray_{}.mass", v + 1))];
+    total += mass;
+    fmt::print("valve_{}: {:.6g} kg sprayed, {:.6g} kg owed by its window\n", v + 1, mass, owed[v]);
+    // 1.5 turns: valve 1 opens twice, valve 2 one and a half times, valve 3 once (1/9 s).
+    EXPECT_GT(owed[v], 0.03 * 0.1);
+    EXPECT_LE(mass, owed[v] + 1e-12);
+    EXPECT_GT(mass, owed[v] - drop);
+  }
+  EXPECT_NEAR(owed[0] + owed[1] + owed[2], 0.03 * 0.5, 1e-9);
+  EXPECT_GT(total, 0.03 * 0.5 - 3.0 * drop);
 }
 
 // A nozzle on the axle whose orifice the wheel (a contact link) covers stops the run with a

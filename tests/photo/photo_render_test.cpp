@@ -16,7 +16,6 @@
 #include "couple/mixing_metric.h"
 #include "couple/mixing_views.h"
 #include "dem/liquid/liquid.h"
-#include "metrics/surface_layer.h"
 #include "photo/photo_index.h"
 #include "render/camera.h"
 #include "support/scene_fixture.h"
@@ -122,14 +121,10 @@ TEST(PhotoRender, PhotoIndexMatchesTheSurfaceIndexOfTheSameBed) {
   const couple::MixingSpaceResult& space = volume.spaces[0];
   const auto& types = volume.types;
 
-  // The surface index: the same cells, only the particles seen from straight above.
-  std::vector<metrics::ParticleType> seen_types = types;
-  const std::vector<bool> seen =
-      metrics::visible_from_above(space.space, 0.0005, bed->x, bed->y, bed->z, bed->radius, types);
-  for (std::size_t i = 0; i < seen_types.size(); ++i)
-    if (!seen[i]) seen_types[i] = metrics::ParticleType::kIgnored;
-  const metrics::MixingIndex surface_index =
-      metrics::mixing_index(metrics::count_cells(space.space, bed->x, bed->y, bed->z, seen_types));
+  // The surface index: the same cells, only the particles seen from straight above; the
+  // run's metrics compute it alike (summary.json mixing_index_surface).
+  const metrics::MixingIndex surface_index = couple::surface_index_of(space.space, *bed, types);
+  EXPECT_EQ(surface_index.index, space.surface.index);
 
   render::Renderer renderer;
   couple::SpaceViewOptions top;

@@ -21,7 +21,7 @@ TriMesh frame_mesh(const FourBar& fb, const M1Parts& p) {
   const Pt2 n{-u.z, u.x};
   const double d = fb.d * 1000.0;
   const double h = p.tube / 2, w = p.wall;
-  const double yc = -150.0;  // mm, tube centre plane, clear of the head plate (|y| <= 80)
+  const double yc = p.frame_plane_y;  // mm, tube centre plane, clear of the head plate (|y| <= 80)
   auto at = [&](double s, double t) { return Pt2{s * u.x + t * n.x, s * u.z + t * n.z}; };
   const double s0 = -190.0, s1 = d + 40.0;  // mm, tube ends along A->D
   const double sm = 0.5 * (s0 + s1), hs = 0.5 * (s1 - s0);
@@ -35,11 +35,12 @@ TriMesh frame_mesh(const FourBar& fb, const M1Parts& p) {
   add_prism_y(m, oriented_rect(at(s0 - w / 2, 0), u, w / 2, h), yl, yh);
   add_prism_y(m, oriented_rect(at(c0 + p.tube / 2, h - w / 2), u, h - w, w / 2), yl, yh);
   add_prism_y(m, oriented_rect(at(c0 + p.tube / 2, -h + w / 2), u, h - w, w / 2), yl, yh);
-  // Bearing housings (r 45 mm, 20 mm long) on the mechanism side of the tube.
-  add_prism_y(m, regular_polygon(at(0, 0), 45.0, p.segments), yc + h, yc + h + 20.0);
-  add_prism_y(m, regular_polygon(at(d, 0), 45.0, p.segments), yc + h, yc + h + 20.0);
+  // Bearing housings (r 45 mm) on the mechanism side of the tube.
+  const double y_housing = yc + h + p.housing_len;
+  add_prism_y(m, regular_polygon(at(0, 0), 45.0, p.segments), yc + h, y_housing);
+  add_prism_y(m, regular_polygon(at(d, 0), 45.0, p.segments), yc + h, y_housing);
   // Stub axle at D, up to the rocker hub.
-  add_prism_y(m, regular_polygon(at(d, 0), 15.0, p.segments), yc + h + 20.0, -55.0);
+  add_prism_y(m, regular_polygon(at(d, 0), 15.0, p.segments), y_housing, -55.0);
   return m;
 }
 

@@ -15,19 +15,21 @@ constexpr double kSteelDensity = 7861.0;  // kg/m^3 (task brief)
 
 // Part sizes in millimetres (assumptions; docs/models/m1_tossing.md explains each).
 struct M1Parts {
-  double head_length = 180.0;   // mm, flat shovel head before E, along B->E
-  double head_width = 160.0;    // mm, across y
-  double head_thick = 8.0;      // mm
-  double bar_thick = 20.0;      // mm, crank/coupler/rocker plates, along y
-  double crank_r = 30.0;        // mm, half-width of the crank arm
-  double coupler_r = 22.0;      // mm, half-width of the coupler shank
-  double rocker_r = 22.0;       // mm, half-width of the rocker
-  double hub_r = 40.0;          // mm, crank hub at A
-  double rocker_hub_r = 30.0;   // mm, rocker hub at D
-  double tube = 60.0;           // mm, frame tube outer size
-  double wall = 5.0;            // mm, frame tube wall
-  double crossbar_len = 225.0;  // mm, frame crossbar along y (1350 mm / 6 units)
-  int segments = 64;            // facets of a full circle
+  double head_length = 180.0;     // mm, flat shovel head before E, along B->E
+  double head_width = 160.0;      // mm, across y
+  double head_thick = 8.0;        // mm
+  double bar_thick = 20.0;        // mm, crank/coupler/rocker plates, along y
+  double crank_r = 30.0;          // mm, half-width of the crank arm
+  double coupler_r = 22.0;        // mm, half-width of the coupler shank
+  double rocker_r = 22.0;         // mm, half-width of the rocker
+  double hub_r = 40.0;            // mm, crank hub at A
+  double rocker_hub_r = 30.0;     // mm, rocker hub at D
+  double tube = 60.0;             // mm, frame tube outer size
+  double wall = 5.0;              // mm, frame tube wall
+  double crossbar_len = 225.0;    // mm, frame crossbar along y (1350 mm / 6 units)
+  double frame_plane_y = -150.0;  // mm, the frame tube's centre plane (y)
+  double housing_len = 20.0;      // mm, bearing housings at A and D, along y
+  int segments = 64;              // facets of a full circle
 };
 
 // One generated link: mesh in its link frame (mm) and its mass properties (SI, link frame).

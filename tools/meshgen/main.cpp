@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bending_rig.h"
+#include "m1_machine.h"
 #include "m1_model.h"
 #include "test_rigs.h"
 
@@ -23,7 +24,8 @@ int main(int argc, char** argv) {
       report = true;
     } else {
       std::cerr << "usage: tilth_meshgen --out REPO_ROOT [--report]\n"
-                   "  writes meshes/{m1_tossing,rigs}/*.stl and models/{m1_tossing,rigs}/*.urdf "
+                   "  writes meshes/{m1_tossing,m1_machine,rigs}/*.stl and "
+                   "models/{m1_tossing,m1_machine,rigs}/*.urdf "
                    "under REPO_ROOT;\n  --report prints the geometry figures.\n";
       return arg == "--help" ? 0 : 2;
     }
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
       auto files = generate_all();
       files.merge(generate_rigs());
       files.merge(generate_bending_rig());
+      files.merge(generate_m1_machine());
       for (const auto& [rel, bytes] : files) {
         const fs::path path = fs::path(out) / rel;
         fs::create_directories(path.parent_path());
@@ -52,7 +55,8 @@ int main(int argc, char** argv) {
       const double psi = solve_mount_angle(FourBar{}, -25.0 * std::numbers::pi / 180, 0.0);
       std::cout << report_text(build_unit(psi), "m1_unit (reference)") << "\n"
                 << report_text(build_unit(0.0), "m1_unit_ad_vertical (psi = 0)") << "\n"
-                << rigs_report_text(build_rigs());
+                << rigs_report_text(build_rigs()) << "\n"
+                << m1_machine_report_text(build_m1_machine());
     }
   } catch (const std::exception& e) {
     std::cerr << "tilth_meshgen: " << e.what() << "\n";

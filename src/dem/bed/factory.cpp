@@ -86,6 +86,18 @@ bool angle_window_open(double angle, double from, double to) {
   return f <= t ? (a >= f && a < t) : (a >= f || a < t);
 }
 
+int encoder_count(double angle, int counts) {
+  const double turns = angle / (2.0 * std::numbers::pi);
+  const double c = std::floor((turns - std::floor(turns)) * counts);
+  // Round-off can put an angle just below a whole turn at `counts`: that is count 0.
+  return static_cast<int>(c) % counts;
+}
+
+bool count_window_open(int count, int counts, int from, int to) {
+  const int f = from % counts, t = to % counts;
+  return f < t ? (count >= f && count < t) : (count >= f || count < t);
+}
+
 Stream::Stream(const Model& model, const StreamSpec& spec)
     : model_(&model), spec_(spec), rng_{spec.seed ^ 0x5EED'F00DULL} {
   if ((spec.rate > 0.0) == (spec.mass_rate > 0.0))

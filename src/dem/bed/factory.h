@@ -120,6 +120,11 @@ class Nozzle {
 // (a window may wrap through 0: from 300 deg to 60 deg). SPEC M1: each bottom valve is open
 // during a 120 deg window of the crank.
 bool angle_window_open(double angle, double from, double to);
+// An incremental encoder's count at a joint angle: floor(angle / turn * counts), modulo
+// counts (0 .. counts-1), the way a controller reading it would see the angle.
+int encoder_count(double angle, int counts);
+// Whether count is in [from, to) of a turn of `counts` (from > to: across the zero).
+bool count_window_open(int count, int counts, int from, int to);
 
 // A random unit direction within `angle` (full) of `axis`, by the pattern's rule.
 Vec3 spray_direction(SprayPattern pattern, double angle, const Vec3& axis, const Vec3& fan_axis,

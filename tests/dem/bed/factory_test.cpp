@@ -190,6 +190,31 @@ TEST(Factory, NozzleDropletsLeaveInsideTheirConeOrFan) {
   }
 }
 
+// SPEC M1's 2000-count encoder: the count is floor(angle / turn * 2000) modulo 2000, so a
+// valve of counts [0, 667) closes at 667 counts = 120.06 deg, not at 120 deg, and the three
+// windows 0-667-1334-2000 open exactly one valve at every angle, forwards and backwards.
+TEST(Factory, EncoderCountsTheCrankAngleAsA2000CountEncoder) {
+  EXPECT_EQ(encoder_count(0.0, 2000), 0);
+  EXPECT_EQ(encoder_count(120.0 * kDeg, 2000), 666);   // 666.67 counts
+  EXPECT_EQ(encoder_count(120.06 * kDeg, 2000), 667);  // 667.0 counts
+  EXPECT_EQ(encoder_count(-1e-9, 2000), 1999);         // just before zero, turning back
+  EXPECT_EQ(encoder_count(720.0 * kDeg + 1e-12, 2000), 0);
+  EXPECT_EQ(encoder_count(2.0 * std::numbers::pi * (1.0 - 1e-17), 2000), 0);  // round-off
+  EXPECT_TRUE(count_window_open(666, 2000, 0, 667));
+  EXPECT_FALSE(count_window_open(667, 2000, 0, 667));
+  EXPECT_TRUE(count_window_open(1999, 2000, 1334, 2000));
+  EXPECT_TRUE(count_window_open(5, 2000, 1900, 100));  // across the zero
+  EXPECT_FALSE(count_window_open(100, 2000, 1900, 100));
+  for (double a = -720.0; a < 720.0; a += 0.013) {
+    const int c = encoder_count(a * kDeg, 2000);
+    ASSERT_GE(c, 0);
+    ASSERT_LT(c, 2000);
+    const int open = count_window_open(c, 2000, 0, 667) + count_window_open(c, 2000, 667, 1334) +
+                     count_window_open(c, 2000, 1334, 2000);
+    ASSERT_EQ(open, 1) << "crank at " << a << " deg, count " << c;
+  }
+}
+
 // SPEC M1 bottom valves: three valves, each open for 120 deg of the crank in turn; at
 // 180 r/min the open pair switches every 1/9 s. A nozzle that makes one droplet per step
 // while open shows exactly when it was open.

@@ -10,21 +10,13 @@
 #include <sstream>
 
 #include "m1_model.h"
+#include "urdf_pose.h"
 
 namespace tilth::meshgen {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 const std::string kDir = std::string(TILTH_SOURCE_DIR) + "/models/m1_tossing/";
-
-Iso3 to_iso(const urdf::Pose& p) {
-  double x, y, z, w;
-  p.rotation.getQuaternion(x, y, z, w);
-  Iso3 t = Iso3::Identity();
-  t.linear() = Quat(w, x, y, z).toRotationMatrix();
-  t.translation() = Vec3(p.position.x, p.position.y, p.position.z);
-  return t;
-}
 
 // World pose of a joint's child link at joint angle q, given the parent's world pose.
 Iso3 child_pose(const urdf::ModelInterface& m, const std::string& joint, const Iso3& parent,

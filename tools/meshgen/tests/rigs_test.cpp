@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "test_rigs.h"
+#include "urdf_pose.h"
 
 namespace tilth::meshgen {
 namespace {
@@ -187,15 +188,6 @@ TEST(RigMassProps, ArmIsPlatesPlusTube) {
   EXPECT_NEAR(mp.com.x(), w * r.roller_x / 2, 1e-12);
   EXPECT_NEAR(mp.com.z(), w * r.roller_z / 2, 1e-12);
   EXPECT_NEAR(mp.com.y(), 0.0, 1e-14);
-}
-
-Iso3 to_iso(const urdf::Pose& p) {
-  double x, y, z, w;
-  p.rotation.getQuaternion(x, y, z, w);
-  Iso3 t = Iso3::Identity();
-  t.linear() = Quat(w, x, y, z).toRotationMatrix();
-  t.translation() = Vec3(p.position.x, p.position.y, p.position.z);
-  return t;
 }
 
 Iso3 child_pose(const urdf::ModelInterface& m, const std::string& joint, double q) {
