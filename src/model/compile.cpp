@@ -130,10 +130,11 @@ void valve_of_nozzle(const Model& m, const scene::MachineSpec& ms, const scene::
       if (v.name != nz.valve) continue;
       nm.window_joint = joint_or_fail(m.machine, set.joint, set.joint_where);
       if (!m.machine.joints[static_cast<std::size_t>(nm.window_joint)].is_angular())
-        throw InputError(set.joint_where,
-                         fmt::format("valves.{}: encoder joint '{}' must turn (it counts the "
-                                     "angle)",
-                                     set.name, set.joint));
+        throw InputError(
+            set.joint_where,
+            fmt::format("machine.valves.{}: encoder joint '{}' must turn (it counts the "
+                        "angle)",
+                        set.name, set.joint));
       nm.encoder_counts = set.counts;
       nm.count_from = v.from;
       nm.count_to = v.to;

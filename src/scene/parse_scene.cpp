@@ -133,6 +133,16 @@ MachineSpec read_machine(Reader r) {
   }
   for (auto& [name, nr] : r.named_maps("nozzles")) m.nozzles.push_back(read_nozzle(name, nr));
   for (auto& [name, vr] : r.named_maps("valves")) m.valves.push_back(read_valve_set(name, vr));
+  // A nozzle names its valve alone, so a valve name may be in one set only.
+  for (std::size_t a = 0; a < m.valves.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      for (const ValveSpec& va : m.valves[a].valves)
+        for (const ValveSpec& vb : m.valves[b].valves)
+          if (va.name == vb.name)
+            throw InputError(va.where, fmt::format("valve '{}' is in machine.valves.{} too: a "
+                                                   "nozzle names its valve alone, so valve names "
+                                                   "must differ across the sets",
+                                                   va.name, m.valves[b].name));
   m.hitch = read_hitch(r.map("hitch", false));
   r.finish();
   return m;
