@@ -35,8 +35,8 @@ std::vector<metrics::ParticleType> particle_types(const model::Model& model,
 metrics::MixingIndex surface_index_of(const metrics::SamplingSpace& space, const dem::State& bed,
                                       const std::vector<metrics::ParticleType>& types) {
   std::vector<metrics::ParticleType> seen_types = types;
-  const std::vector<bool> seen = metrics::visible_from_above(space, kSurfacePixel, bed.x, bed.y,
-                                                             bed.z, bed.radius, types);
+  const std::vector<bool> seen =
+      metrics::visible_from_above(space, kSurfacePixel, bed.x, bed.y, bed.z, bed.radius, types);
   for (std::size_t i = 0; i < seen_types.size(); ++i)
     if (!seen[i]) seen_types[i] = metrics::ParticleType::kIgnored;
   return metrics::mixing_index(metrics::count_cells(space, bed.x, bed.y, bed.z, seen_types));

@@ -77,14 +77,10 @@ output: {log_every: 10 ms}
   EXPECT_NEAR(in_flight + absorbed + removed, mass, 1e-12 * mass);
 }
 
-// The valve is open while the driven wheel's angle is in [0, 120) deg of each turn; the
-// nozzle sprays 0.03 kg/s then (SPEC M1). Logged every DEM step, the window seen in the log gives
-// the mass owed; what was sprayed must match it within one droplet.
-TEST(Sources, NozzleSpraysRateTimesTheTimeItsCrankWindowIsOpen) {
-  TempDir dir;
-  std::string path =
-      dir.write("spray.yaml",
-                fmt::format(R"(tilth: 1
+// The wet bed under the wheel rig held 0.6 m up and turning at 180 r/min for 0.5 s, logged
+// every DEM step; `machine_tail` adds the machine's nozzles (and valves).
+std::string spinning_wheel_scene(const std::string& machine_tail) {
+  return fmt::format(R"(tilth: 1
 time: {{end: 0.5 s}}
 {bed}
 machine:
@@ -92,7 +88,18 @@ machine:
   position: [0.15 m, 0.15 m, 0.6 m]
   hitch: {{speed: 0 m/s, vertical: held}}
   drives: {{wheel: {{joint: wheel, speed: 180 rpm}}}}
-  nozzles:
+{tail}output: {{log_every: 2.5e-4 s}}
+)",
+                     fmt::arg("bed", wet_bed()), fmt::arg("tail", machine_tail),
+                     fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf"));
+}
+
+// The valve is open while the driven wheel's angle is in [0, 120) deg of each turn; the
+// nozzle sprays 0.03 kg/s then (SPEC M1). Logged every DEM step, the window seen in the log gives
+// the mass owed; what was sprayed must match it within one droplet.
+TEST(Sources, NozzleSpraysRateTimesTheTimeItsCrankWindowIsOpen) {
+  TempDir dir;
+  std::string path = dir.write("spray.yaml", spinning_wheel_scene(R"(  nozzles:
     spray:
       link: axle
       material: liquid
@@ -103,11 +110,8 @@ machine:
       mass_rate: 0.03 kg/s
       radius: 5 mm
       speed: 3 m/s
-      window: {{joint: wheel, from: 0 deg, to: 120 deg}}
-output: {{log_every: 2.5e-4 s}}
-)",
-                            fmt::arg("bed", wet_bed()),
-                            fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf")));
+      window: {joint: wheel, from: 0 deg, to: 120 deg}
+)"));
   model::Model m = testing::compile_scene(path, {{"bed.fill.settle.max_time", "0.05 s"}});
   couple::BedReport report;
   couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
@@ -149,28 +153,15 @@ TEST(Sources, ValvesOfAnEncoderSetSprayInTurnAsOneNozzleAlwaysOpen) {
         "pattern: cone, angle: 30 deg, mass_rate: 0.03 kg/s, radius: 5 mm, speed: 3 m/s, "
         "valve: valve_{0}, seed: {0}}}\n",
         v, 0.05 * (v - 2));
-  std::string path =
-      dir.write("valves.yaml",
-                fmt::format(R"(tilth: 1
-time: {{end: 0.5 s}}
-{bed}
-machine:
-  urdf: {urdf}
-  position: [0.15 m, 0.15 m, 0.6 m]
-  hitch: {{speed: 0 m/s, vertical: held}}
-  drives: {{wheel: {{joint: wheel, speed: 180 rpm}}}}
-  valves:
+  std::string path = dir.write("valves.yaml", spinning_wheel_scene(R"(  valves:
     bottom:
-      encoder: {{joint: wheel, counts: 2000}}
+      encoder: {joint: wheel, counts: 2000}
       windows:
-        valve_1: {{from: 0, to: 667}}
-        valve_2: {{from: 667, to: 1334}}
-        valve_3: {{from: 1334, to: 2000}}
+        valve_1: {from: 0, to: 667}
+        valve_2: {from: 667, to: 1334}
+        valve_3: {from: 1334, to: 2000}
   nozzles:
-{nozzles}output: {{log_every: 2.5e-4 s}}
-)",
-                            fmt::arg("bed", wet_bed()), fmt::arg("nozzles", nozzles),
-                            fmt::arg("urdf", testing::source_dir() + "/models/rigs/wheel.urdf")));
+)" + nozzles));
   model::Model m = testing::compile_scene(path, {{"bed.fill.settle.max_time", "0.05 s"}});
   couple::BedReport report;
   couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));

@@ -28,13 +28,6 @@ void append(TriMesh& into, const TriMesh& m, const Vec3& offset) {
   into.shells += m.shells;
 }
 
-void add_box(TriMesh& m, double x0, double x1, double y0, double y1, double z0, double z1) {
-  add_prism_y(
-      m,
-      oriented_rect({0.5 * (x0 + x1), 0.5 * (z0 + z1)}, {1, 0}, 0.5 * (x1 - x0), 0.5 * (z1 - z0)),
-      y0, y1);
-}
-
 // A square tube of outer size `size` and wall `wall` along y, its section turned to u (the
 // unit frame's crossbar section, for the main beam's ends).
 void add_square_tube_y(TriMesh& m, Pt2 c, Pt2 u, double size, double wall, double y0, double y1) {

@@ -40,6 +40,13 @@ void add_cavity_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y
     std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
 }
 
+void add_box(TriMesh& m, double x0, double x1, double y0, double y1, double z0, double z1) {
+  add_prism_y(
+      m,
+      oriented_rect({0.5 * (x0 + x1), 0.5 * (z0 + z1)}, {1, 0}, 0.5 * (x1 - x0), 0.5 * (z1 - z0)),
+      y0, y1);
+}
+
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments) {
   std::vector<Pt2> p;
   for (int i = 0; i < segments; ++i) {

@@ -46,6 +46,9 @@ void add_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y0, doub
 // into the hole, away from the material), to be placed strictly inside another shell.
 void add_cavity_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y0, double y1);
 
+// Axis-aligned box [x0, x1] x [y0, y1] x [z0, z1] as one closed shell.
+void add_box(TriMesh& mesh, double x0, double x1, double y0, double y1, double z0, double z1);
+
 // Polygon helpers, all counter-clockwise (x right, z up).
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments);
 // Rectangle of half-widths hu (along u) and hn (along n = u rotated +90 deg) about a centre.

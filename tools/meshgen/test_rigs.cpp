@@ -17,14 +17,6 @@ namespace {
 constexpr double kRad = kPi / 180.0;
 const std::string kUrdfDir = "models/rigs/";
 
-// Axis-aligned box [x0, x1] x [y0, y1] x [z0, z1] (mm) as one closed shell.
-void add_box(TriMesh& m, double x0, double x1, double y0, double y1, double z0, double z1) {
-  add_prism_y(
-      m,
-      oriented_rect({0.5 * (x0 + x1), 0.5 * (z0 + z1)}, {1, 0}, 0.5 * (x1 - x0), 0.5 * (z1 - z0)),
-      y0, y1);
-}
-
 }  // namespace
 
 Rigs build_rigs(const RigSizes& s) {
