@@ -22,7 +22,7 @@ tilth_add_test(extremes_test extremes_test.cpp)
 target_link_libraries(extremes_test PRIVATE tilth_couple tilth_test_support)
 tilth_add_test(coarse_grain_test coarse_grain_test.cpp)
 target_link_libraries(coarse_grain_test PRIVATE tilth_couple tilth_test_support)
-# ParaView's own readers check the series (python3-paraview; xvfb-run for the state file).
+# ParaView's own readers check the series (python3-paraview; an Xvfb of its own for the state file).
 find_program(TILTH_PVPYTHON pvpython REQUIRED)
 tilth_add_test(paraview_test paraview_test.cpp)
 target_link_libraries(paraview_test PRIVATE tilth_couple tilth_test_support)

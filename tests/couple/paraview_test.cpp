@@ -90,10 +90,9 @@ TEST(Paraview, MachineSeriesHoldsEveryLinkAtItsPoseAndTheStateShowsIt) {
 
   // The state file opens in ParaView (headless) and its picture shows the machine.
   const std::string cmd = fmt::format(
-      "xvfb-run -a {} {}/tests/post/view_paraview_state.py {}/out/paraview/tilth.pvsm {}/shot.png "
-      "{}",
-      TILTH_PVPYTHON, testing::source_dir(), dir.path().string(), dir.path().string(),
-      t.xyz.size() / 3);
+      "{0}/tests/post/run_in_xvfb.sh {1} {0}/tests/post/view_paraview_state.py "
+      "{2}/out/paraview/tilth.pvsm {2}/shot.png {3}",
+      testing::source_dir(), TILTH_PVPYTHON, dir.path().string(), t.xyz.size() / 3);
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 

@@ -1,8 +1,9 @@
-"""Loads tilth.pvsm in ParaView (headless, under xvfb-run), renders it at the last time
-and saves a screenshot; exit 0 when the state loaded both series and the picture shows
+"""Loads tilth.pvsm in ParaView (headless, under an Xvfb of its own), renders it at the last
+time and saves a screenshot; exit 0 when the state loaded both series and the picture shows
 them (enough pixels differ from the background).
 
-Usage: xvfb-run -a pvpython view_paraview_state.py STATE.pvsm SHOT.png MIN_MACHINE_POINTS
+Usage: tests/post/run_in_xvfb.sh pvpython view_paraview_state.py STATE.pvsm SHOT.png \
+         MIN_MACHINE_POINTS
 """
 import os
 import sys

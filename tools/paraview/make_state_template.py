@@ -6,7 +6,8 @@ layer; the machine's meshes coloured by link), saves the state, keeps only the p
 properties that view needs (a full state is 300 kB of defaults), and puts placeholders
 where the run's paths and camera go (post/paraview_state.cpp fills them in).
 
-Usage: xvfb-run -a pvpython tools/paraview/make_state_template.py SERIES_DIR OUT.pvsm.in
+Usage: tests/post/run_in_xvfb.sh pvpython tools/paraview/make_state_template.py \
+         SERIES_DIR OUT.pvsm.in
 SERIES_DIR: a run's paraview/ folder with both particles.pvd and machine.pvd (any scene
 with a bed and a machine, e.g. m1_unit_soil with --set output.paraview.every=0.01s).
 """
