@@ -224,6 +224,7 @@ void print_models(const model::Model& m) {
     put(b.rolling != "none", fmt::format("rolling friction ({})", b.rolling));
     put(m.bed->bonds.has_value(), "bonds");
     put(m.bed->dem->spec().liquid.has_value(), "liquid");
+    put(b.drag.has_value(), "air drag");
     put(!m.bed->dem->templates().empty(), "clumps");
     put(!m.bed->streams.empty() || !m.nozzles.empty(), "particle sources");
     put(!m.coupled.empty(), m.coupled.empty()
@@ -233,11 +234,11 @@ void print_models(const model::Model& m) {
   if (m.has_machine())
     put(!m.loops.empty(), m.loops.empty() ? std::string("loop closures")
                                           : fmt::format("loop closures ({})", m.loops.size()));
-  off.emplace_back("drag (not in tilth yet)");
   std::string a, b;
   for (const std::string& s : on) a += (a.empty() ? "" : ", ") + s;
   for (const std::string& s : off) b += (b.empty() ? "" : ", ") + s;
-  fmt::print("models    {}; not in this run: {}\n", a.empty() ? "the machine alone" : a, b);
+  fmt::print("models    {}{}\n", a.empty() ? "the machine alone" : a,
+             b.empty() ? "" : "; not in this run: " + b);
 }
 
 void print_cost(const model::Model& m, std::unique_ptr<dem::State> bed) {

@@ -105,6 +105,8 @@ std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r
   // keeps the fused fast step.
   dem::ModelSpec dry = bed.dem->spec();
   dry.liquid.reset();
+  // Nor air: a settling bed moves at mm/s, where drag is under 1e-6 of the weight.
+  dry.drag.reset();
   dry.dt = bed.prepare_dt;  // bed.prepare_dt, or the run's dt
   const dem::Model model(dry);
   auto state = std::make_unique<dem::State>();

@@ -120,6 +120,17 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
     if (t.offset.empty() || t.offset.size() > 65535)
       bad(fmt::format("dem: clump template '{}' needs 1 to 65535 spheres", t.name));
   }
+  if (const auto& air = spec_.drag) {
+    if (!(air->air_density > 0.0)) bad("dem: drag needs an air density > 0");
+    if (air->coefficient.size() != nm) bad("dem: drag needs one coefficient per material");
+    for (double c : air->coefficient)
+      if (!(c >= 0.0 && std::isfinite(c))) bad("dem: drag coefficients must be finite and >= 0");
+    // A template of a material without drag needs no shape (and may be of any form).
+    for (const ClumpTemplate& t : spec_.templates)
+      drag_shapes_.push_back(air->coefficient[static_cast<std::size_t>(t.material)] > 0.0
+                                 ? drag_shape(t)
+                                 : DragShape{});
+  }
 }
 
 int Model::material_index(const std::string& name) const {

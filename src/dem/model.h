@@ -11,6 +11,7 @@
 
 #include "core/vec.h"
 #include "dem/clumps/clump_template.h"
+#include "dem/drag/air_drag.h"
 
 namespace tilth::dem {
 
@@ -69,7 +70,8 @@ struct Box {
 // Which rolling-resistance law the run composes into its contact kernel.
 enum class RollingModel : std::uint8_t {
   kNone,            // no rolling resistance
-  kConstantTorque,  // LIGGGHTS cdt (type A on the relative spin): M_r = -mu_r R_i |F_n| w_rel/|w_rel|
+  kConstantTorque,  // LIGGGHTS cdt (type A on the relative spin): M_r = -mu_r R_i |F_n|
+                    // w_rel/|w_rel|
   kEdem,            // EDEM standard: each particle's own spin, M_r,i = -mu_r R_i |F_n| w_i/|w_i|
 };
 
@@ -103,6 +105,7 @@ struct ModelSpec {
   double dt_safety = 1.0;            // -, dt above dt_safety * stable limit is refused (timestep.h)
   std::optional<LiquidSpec> liquid;  // absent: no particle carries liquid
   std::vector<ClumpTemplate> templates;  // rigid clumps the run may make (clumps/clump_motion.h)
+  std::optional<DragSpec> drag;          // absent: no air drag (drag/air_drag.h)
 };
 
 // Add the five walls of an open-topped bin (or six with a lid) as planes facing inward.
@@ -131,11 +134,14 @@ class Model {
   double max_speed() const { return max_speed_; }
   const std::vector<ClumpTemplate>& templates() const { return spec_.templates; }
   int template_index(const std::string& name) const;  // -1 when absent
+  // With drag: each template's shape for it (drag/air_drag.h), by template index.
+  const std::vector<DragShape>& drag_shapes() const { return drag_shapes_; }
 
  private:
   ModelSpec spec_;
   std::vector<PairConstants> pairs_;  // (materials^2), row-major
   double max_speed_ = 0.0;            // m/s
+  std::vector<DragShape> drag_shapes_;
 };
 
 // beta = ln e / sqrt(ln^2 e + pi^2) (Tsuji et al. 1992 as used by EDEM and LIGGGHTS).

@@ -14,6 +14,7 @@
 #include "dem/clones.h"
 #include "dem/clumps/clump_motion.h"
 #include "dem/contact/contact_batch.h"
+#include "dem/drag/air_drag.h"
 #include "dem/liquid/liquid.h"
 #include "dem/liquid/liquid_parts.h"
 #include "dem/mesh/mesh_walls.h"
@@ -600,8 +601,12 @@ double kick_drift(const Model& model, State& s, double kick, double dt, bool cle
 // kick_drift of every particle, with clump members then set by their clumps (their loads
 // collected first: the sphere kick may clear them).
 double kick_all(const Model& model, State& s, double kick, double dt, bool clear, int& bad) {
-  if (s.clumps.size() == 0) return kick_drift(model, s, kick, dt, clear, bad);
+  if (s.clumps.size() == 0) {
+    if (model.spec().drag) drag_kick(model, s, kick);
+    return kick_drift(model, s, kick, dt, clear, bad);
+  }
   collect_clump_loads(s);
+  if (model.spec().drag) drag_kick(model, s, kick);
   int spheres_bad = 0;
   const double disp2 = kick_drift(model, s, kick, dt, clear, spheres_bad);
   // The sphere kick moved members as if free (overwritten below): only a free sphere's
@@ -648,7 +653,8 @@ void advance(const Model& model, State& s, std::uint64_t steps, MeshWalls* meshe
   const double dt = model.dt();
   const double h = 0.5 * dt;
   const bool liquid = model.spec().liquid.has_value();
-  const bool fuse = meshes == nullptr && !hooks.after_forces && !liquid && s.clumps.size() == 0;
+  const bool fuse = meshes == nullptr && !hooks.after_forces && !liquid && s.clumps.size() == 0 &&
+                    !model.spec().drag;
   int bad = 0;
   double disp2 = kick_all(model, s, h, dt, true, bad);
   for (std::uint64_t k = 0; k < steps; ++k) {

@@ -130,6 +130,22 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     ls.saturation = l->saturation;
     ms.liquid = ls;
   }
+  if (const auto& d = b.drag) {
+    dem::DragSpec ds;
+    ds.air_density = d->air_density;
+    ds.coefficient.assign(static_cast<std::size_t>(nm), 0.0);
+    for (const scene::AirDragSpec::Coefficient& c : d->coefficients) {
+      const int mi = material_or_fail(b, c.material, c.where);
+      if (mi == wall)
+        throw InputError(c.where, fmt::format("'{}' is the bin's material: the air acts on "
+                                              "particles, not on the bin",
+                                              c.material));
+      if (ds.coefficient[static_cast<std::size_t>(mi)] > 0.0)
+        throw InputError(c.where, fmt::format("'{}' has a drag coefficient twice", c.material));
+      ds.coefficient[static_cast<std::size_t>(mi)] = c.value;
+    }
+    ms.drag = ds;
+  }
   // Sources make particles of the bed: their materials need pairs, their sizes a stable
   // step, their speeds room under the blow-up bound.
   double fastest = 0.0;

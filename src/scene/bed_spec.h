@@ -96,6 +96,19 @@ struct LiquidModelSpec {
   double saturation = 0.2860;         // 1
 };
 
+// bed.drag: still air's drag on the materials it names (SPEC M4: F = -(C_a S rho_air / 2)
+// |v| v; dem/drag/air_drag.h); materials not named feel none.
+struct AirDragSpec {
+  SourceLocation where;
+  double air_density = 1.205;  // kg/m^3, dry air at 20 deg C and 1 atm
+  struct Coefficient {
+    std::string material;
+    SourceLocation where;
+    double value = 0.0;  // -, C_a
+  };
+  std::vector<Coefficient> coefficients;  // bed.drag.materials.NAME.coefficient
+};
+
 // bed.sources.NAME: particles of a size distribution, or clumps of a template, made in a
 // box at a rate (a stream).
 struct SourceSpec {
@@ -165,6 +178,7 @@ struct BedSpec {
   std::optional<TubeSpec> tube;    // instead of fill: a bonded straw and the like
   std::optional<BondsSpec> bonds;  // absent: no bonds, nothing allocated for them
   std::optional<LiquidModelSpec> liquid;
+  std::optional<AirDragSpec> drag;  // absent: no air drag
   std::vector<SourceSpec> sources;
   std::vector<TemplateSpec> templates;  // rigid clumps (none: nothing allocated)
   std::vector<StrewSpec> strew;         // clumps laid on the bed when it is prepared

@@ -46,6 +46,8 @@ class Document {
   // Where `node` (found under the dotted `path`) came from: the file position, or the
   // command-line override that set it.
   SourceLocation where(const YAML::Node& node, const std::string& path) const;
+  // Whether `--set` gave the value at the dotted `path` (not a section above it).
+  bool overridden(const std::string& path) const { return overridden_paths_.count(path) > 0; }
   // A mapping key as a name; a list or mapping used as a key is an error at its place.
   std::string key_name(const YAML::Node& key, const std::string& parent_path) const;
 

@@ -81,6 +81,23 @@ FillSpec read_fill(Reader r, double bin_height) {
   return f;
 }
 
+AirDragSpec read_drag(Reader r) {
+  AirDragSpec d;
+  d.where = r.where();
+  d.air_density = r.quantity_or("air_density", dim::kDensity, d.air_density, Range::positive());
+  for (auto& [name, mr] : r.named_maps("materials")) {
+    d.coefficients.push_back(
+        {name, mr.where(), mr.quantity("coefficient", dim::kNone, Range::between(1e-6, 100.0))});
+    mr.finish();
+  }
+  if (d.coefficients.empty())
+    r.fail("materials",
+           "name the materials the air acts on, e.g. materials: {stalk: "
+           "{coefficient: 0.36}}");
+  r.finish();
+  return d;
+}
+
 LiquidModelSpec read_liquid(Reader r) {
   LiquidModelSpec l;
   l.where = r.where();
@@ -161,6 +178,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   }
   if (auto br = r.optional_map("bonds")) b.bonds = read_bonds(*br);
   if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);
+  if (auto dr = r.optional_map("drag")) b.drag = read_drag(*dr);
   for (auto& [name, sr] : r.named_maps("sources")) b.sources.push_back(read_source(name, sr));
   for (auto& [name, tr] : r.named_maps("templates")) b.templates.push_back(read_template(name, tr));
   for (auto& [name, sr] : r.named_maps("strew")) {

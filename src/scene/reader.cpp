@@ -94,6 +94,7 @@ std::vector<std::pair<std::string, Reader>> Reader::named_maps(const std::string
   if (!section.node_.IsMap()) return out;
   for (auto it = section.node_.begin(); it != section.node_.end(); ++it) {
     std::string name = doc_->key_name(it->first, section.path_);
+    if (it->second.IsNull() && doc_->overridden(section.child_path(name))) continue;
     out.emplace_back(name, section.map(name));
   }
   return out;

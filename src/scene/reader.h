@@ -36,7 +36,8 @@ class Reader {
   // Nested mapping; `required` false returns an empty reader when absent.
   Reader map(const std::string& key, bool required = true);
   std::optional<Reader> optional_map(const std::string& key);
-  // Entries of a mapping keyed by name (e.g. drives: {crank: {...}}), in file order.
+  // Entries of a mapping keyed by name (e.g. drives: {crank: {...}}), in file order. An entry
+  // that `--set NAME.ENTRY=~` emptied is left out (the way to drop one nozzle or space).
   std::vector<std::pair<std::string, Reader>> named_maps(const std::string& key);
 
   double quantity(const std::string& key, Dimension d, Range r = {});

@@ -196,6 +196,96 @@ TEST(Sources, ValvesOfAnEncoderSetSprayInTurnAsOneNozzleAlwaysOpen) {
   EXPECT_GT(total, 0.03 * 0.5 - 3.0 * drop);
 }
 
+// A chaff sphere (5 mm, 100 kg/m^3) made at rest about 2.8 m up by a stream falls through
+// still air (bed.drag, C_a 0.47): between any two moments of its fall the distance it falls
+// is the drag law's (v_t^2 / 2g) ln((1 - v1^2 / v_t^2) / (1 - v2^2 / v_t^2)),
+// v_t = sqrt(2 m g / (C_a rho_air pi r^2)), whenever and wherever the stream made it; not
+// the vacuum's (v2^2 - v1^2) / 2g.
+TEST(Sources, ChaffFromAStreamFallsThroughStillAirOnTheDragLaw) {
+  TempDir dir;
+  std::string path = dir.write("chaff.yaml", R"(tilth: 1
+time: {end: 0.6 s}
+bed:
+  dt: 5e-5 s
+  materials:
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    chaff: {density: 100 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.3}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+    chaff-soil: {restitution: 0.3, friction: 0.5}
+    chaff-steel: {restitution: 0.3, friction: 0.5}
+    chaff-chaff: {restitution: 0.3, friction: 0.5}
+  bin: {size: [0.3 m, 0.3 m, 3 m], material: steel}
+  fill: {material: soil, radius: 10 mm, height: 0.05 m, settle: {max_time: 0.05 s}}
+  drag: {air_density: 1.205 kg/m^3, materials: {chaff: {coefficient: 0.47}}}
+  sources:
+    chaff:
+      material: chaff
+      radius: 5 mm
+      region: {lo: [0.14 m, 0.14 m, 2.8 m], hi: [0.16 m, 0.16 m, 2.82 m]}
+      rate: 10 Hz
+      duration: 0.1 s
+)");
+  model::Model m = testing::compile_scene(path);
+  const dem::ModelSpec& spec = m.bed->dem->spec();
+  ASSERT_TRUE(spec.drag.has_value());
+  EXPECT_EQ(spec.drag->coefficient, (std::vector<double>{0.0, 0.47, 0.0}));
+  couple::BedReport report;
+  couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+  // The chaff sphere's height and falling speed at t (made within the first 0.1 s).
+  auto chaff_at = [&](double t) {
+    sim.advance(t);
+    const dem::State& s = sim.bed();
+    std::array<double, 3> zv{0.0, 0.0, 0.0};  // z, -v_z, how many
+    for (std::size_t i = 0; i < s.n; ++i)
+      if (s.material[i] == 1) zv = {s.z[i], -s.vz[i], zv[2] + 1.0};
+    return zv;
+  };
+  const auto a = chaff_at(0.3), b = chaff_at(0.6);
+  ASSERT_EQ(a[2], 1.0);
+  ASSERT_EQ(b[2], 1.0);
+  const double g = 9.81, r = 0.005, mass = 100.0 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double vt = std::sqrt(2.0 * mass * g / (0.47 * 1.205 * std::numbers::pi * r * r));
+  const double fell = a[0] - b[0];
+  const double law = vt * vt / (2.0 * g) *
+                     std::log((1.0 - a[1] * a[1] / (vt * vt)) / (1.0 - b[1] * b[1] / (vt * vt)));
+  std::printf("chaff: %.5f -> %.5f m/s while falling %.5f m; the drag law: %.5f m, vacuum %.5f m\n",
+              a[1], b[1], fell, law, (b[1] * b[1] - a[1] * a[1]) / (2.0 * g));
+  EXPECT_GT(fell, 0.5);
+  EXPECT_NEAR(fell / law, 1.0, 1e-4);
+}
+
+// `--set machine.nozzles.NAME=~` leaves that nozzle out (how a strip of the M1 machine
+// drops the nozzles of the units it does not hold); the same entry written empty in the
+// scene file is still refused, at its place.
+TEST(Sources, NozzleEmptiedByTheCommandLineIsLeftOutButOneWrittenEmptyIsRefused) {
+  TempDir dir;
+  const std::string nozzle =
+      "link: axle, material: liquid, position: [0, 0, -0.25 m], mass_rate: 0.03 kg/s, "
+      "speed: 3 m/s";
+  std::string two =
+      dir.write("two.yaml", spinning_wheel_scene(fmt::format(
+                                "  nozzles:\n    left: {{{0}}}\n    right: {{{0}}}\n", nozzle)));
+  EXPECT_EQ(testing::compile_scene(two).nozzles.size(), 2u);
+  model::Model one = testing::compile_scene(two, {{"machine.nozzles.left", "~"}});
+  ASSERT_EQ(one.nozzles.size(), 1u);
+  EXPECT_EQ(one.nozzles[0].name, "right");
+
+  std::string empty = dir.write(
+      "empty.yaml",
+      spinning_wheel_scene(fmt::format("  nozzles:\n    left: ~\n    right: {{{0}}}\n", nozzle)));
+  try {
+    testing::compile_scene(empty);
+    ADD_FAILURE() << "a nozzle written empty was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("machine.nozzles.left: required section is missing"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // A nozzle on the axle whose orifice the wheel (a contact link) covers stops the run with a
 // located InputError naming the nozzle and the part, inside it (50 mm from its side faces)
 // or closer than a droplet radius to it; 50 mm below the wheel it sprays.

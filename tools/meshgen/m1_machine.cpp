@@ -42,20 +42,6 @@ void add_square_tube_y(TriMesh& m, Pt2 c, Pt2 u, double size, double wall, doubl
   add_prism_y(m, oriented_rect(at(0, -h + wall / 2), u, h - wall, wall / 2), y0, y1);
 }
 
-// A URDF joint at xyz (m) whose child frame is turned by pitch about +y.
-void joint_xml(std::ostringstream& o, const std::string& name, const std::string& type,
-               const std::string& parent, const std::string& child, const Vec3& xyz, double pitch,
-               const std::string& axis, const std::string& limit = "") {
-  o << "  <joint name=\"" << name << "\" type=\"" << type << "\">\n"
-    << "    <parent link=\"" << parent << "\"/>\n"
-    << "    <child link=\"" << child << "\"/>\n"
-    << "    <origin xyz=\"" << num(xyz.x()) << " " << num(xyz.y()) << " " << num(xyz.z())
-    << "\" rpy=\"0 " << num(pitch) << " 0\"/>\n";
-  if (!axis.empty()) o << "    <axis xyz=\"" << axis << "\"/>\n";
-  if (!limit.empty()) o << "    " << limit << "\n";
-  o << "  </joint>\n";
-}
-
 // The press roller rig's parts, sized for the machine's width.
 Rigs press_parts(const M1MachineLayout& lay) {
   RigSizes s;
@@ -222,11 +208,8 @@ std::string urdf_text(const M1Machine& m) {
     joint_xml(o, "rocker_" + n, "continuous", "frame", "rocker_" + n, {q.d.x, y, q.d.z}, -q.rocker,
               "0 -1 0");
   }
-  const std::string limit = "<limit lower=\"" + num(rs.arm_lower_deg / kDeg) + "\" upper=\"" +
-                            num(rs.arm_upper_deg / kDeg) +
-                            "\" effort=\"1000000\" velocity=\"100\"/>";
   joint_xml(o, "arm_pivot", "revolute", "frame", "arm", {m.pivot_x, 0, m.pivot_z}, 0.0, "0 1 0",
-            limit);
+            limit_xml(rs.arm_lower_deg / kDeg, rs.arm_upper_deg / kDeg));
   joint_xml(o, "roller", "continuous", "arm", "roller", {m.press.roller_x, 0, m.press.roller_z},
             0.0, "0 1 0");
   o << "</robot>\n";

@@ -84,6 +84,25 @@ void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& mesh_
   o << "  </link>\n";
 }
 
+void joint_xml(std::ostringstream& o, const std::string& name, const std::string& type,
+               const std::string& parent, const std::string& child, const Vec3& xyz, double pitch,
+               const std::string& axis, const std::string& limit) {
+  o << "  <joint name=\"" << name << "\" type=\"" << type << "\">\n"
+    << "    <parent link=\"" << parent << "\"/>\n"
+    << "    <child link=\"" << child << "\"/>\n"
+    << "    <origin xyz=\"" << num(xyz.x()) << " " << num(xyz.y()) << " " << num(xyz.z())
+    << "\" rpy=\"0 " << num(pitch) << " 0\"/>\n";
+  if (!axis.empty()) o << "    <axis xyz=\"" << axis << "\"/>\n";
+  if (!limit.empty()) o << "    " << limit << "\n";
+  o << "  </joint>\n";
+}
+
+// Why effort and velocity: urdfdom requires them; tilth reads only lower and upper.
+std::string limit_xml(double lower, double upper) {
+  return "<limit lower=\"" + num(lower) + "\" upper=\"" + num(upper) +
+         "\" effort=\"1000000\" velocity=\"100\"/>";
+}
+
 M1Unit build_unit(double psi, const M1Parts& parts) {
   M1Unit u;
   u.fb.psi = psi;
@@ -120,18 +139,6 @@ namespace {
 // The M1 meshes, from the URDF's folder (models/m1_tossing).
 const std::string kM1MeshPath = "../../meshes/m1_tossing/";
 
-// A joint whose child frame is rotated by in-plane angle phi (about -y) from the parent:
-// URDF pitch (about +y) is -phi.
-void joint_xml(std::ostringstream& o, const std::string& name, const std::string& parent,
-               const std::string& child, double x, double z, double phi) {
-  o << "  <joint name=\"" << name << "\" type=\"continuous\">\n"
-    << "    <parent link=\"" << parent << "\"/>\n"
-    << "    <child link=\"" << child << "\"/>\n"
-    << "    <origin xyz=\"" << num(x) << " 0 " << num(z) << "\" rpy=\"0 " << num(-phi) << " 0\"/>\n"
-    << "    <axis xyz=\"0 -1 0\"/>\n"
-    << "  </joint>\n";
-}
-
 }  // namespace
 
 std::string urdf_text(const M1Unit& unit, const std::string& robot_name,
@@ -161,9 +168,12 @@ std::string urdf_text(const M1Unit& unit, const std::string& robot_name,
   link_xml(o, unit.crank, kM1MeshPath + "crank.stl");
   link_xml(o, unit.coupler, kM1MeshPath + "coupler.stl");
   link_xml(o, unit.rocker, kM1MeshPath + "rocker.stl");
-  joint_xml(o, "crank", "frame", "crank", 0.0, 0.0, phi_ad);
-  joint_xml(o, "coupler_pin", "crank", "coupler", fb.a, 0.0, p0.coupler - p0.crank);
-  joint_xml(o, "rocker", "frame", "rocker", p0.d.x, p0.d.z, p0.rocker);
+  // In-plane angles are about -y: URDF pitch (about +y) is minus the angle.
+  joint_xml(o, "crank", "continuous", "frame", "crank", Vec3::Zero(), -phi_ad, "0 -1 0");
+  joint_xml(o, "coupler_pin", "continuous", "crank", "coupler", {fb.a, 0, 0},
+            -(p0.coupler - p0.crank), "0 -1 0");
+  joint_xml(o, "rocker", "continuous", "frame", "rocker", {p0.d.x, 0, p0.d.z}, -p0.rocker,
+            "0 -1 0");
   o << "</robot>\n";
   return o.str();
 }

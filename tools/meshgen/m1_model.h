@@ -71,4 +71,14 @@ LinkPart steel_part(const std::string& name, TriMesh mesh);
 // collision from the STL at mesh_path (relative to the URDF's folder, mm, scale 0.001).
 void link_xml(std::ostringstream& o, const LinkPart& l, const std::string& mesh_path);
 
+// A URDF <joint> at xyz (m) in its parent whose child frame is turned by pitch (rad) about
+// +y; `axis` ("0 -1 0") is left out when empty (fixed joints), `limit` is a whole <limit>
+// element or empty.
+void joint_xml(std::ostringstream& o, const std::string& name, const std::string& type,
+               const std::string& parent, const std::string& child, const Vec3& xyz, double pitch,
+               const std::string& axis, const std::string& limit = "");
+
+// The <limit> of a revolute joint from lower to upper (rad).
+std::string limit_xml(double lower, double upper);
+
 }  // namespace tilth::meshgen

@@ -1,0 +1,21 @@
+# bed.drag names a material that bed.materials does not have (the --set cases of
+# bad_input_test.cpp change it: the bin's material, a coefficient with a unit, none at all).
+tilth: 1
+time:
+  end: 0.1 s
+bed:
+  dt: 2.5e-4 s
+  materials:
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+  bin:
+    size: [0.2 m, 0.2 m, 0.2 m]
+    material: steel
+  fill: {material: soil, radius: 10 mm, height: 0.1 m}
+  drag:
+    air_density: 1.205 kg/m^3
+    materials:
+      clay: {coefficient: 0.47}
