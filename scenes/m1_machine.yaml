@@ -149,7 +149,7 @@ metrics:
 
 output:
   log_every: 10 ms
-  stats_from: 2.0 s           # the roller on the soil, the units in their steady cycle
+  stats_from: 2.5 s           # the roller on the soil and clear of the start wall
   rollers:
     roller: {radius: 150 mm}
   frames:

@@ -153,11 +153,13 @@ void print_bed(const model::BedModel& b) {
         l->material, l->absorption_time, l->conduction_time, l->min_gradient, l->initial_content,
         l->saturation, l->min_volume_fraction);
   for (const scene::SourceSpec& src : s.sources)
-    fmt::print("  source  {:<10} '{}' r = {:g} mm (sd {:g} mm), {}, from {:g} s\n", src.name,
-               src.material, src.radius * 1e3, src.radius_sd * 1e3,
+    fmt::print("  source  {:<10} {}, {}, from {:g} s{}\n", src.name,
+               src.templ.empty() ? fmt::format("'{}' r = {:g} mm (sd {:g} mm)", src.material,
+                                               src.radius * 1e3, src.radius_sd * 1e3)
+                                 : fmt::format("clumps '{}'", src.templ),
                src.rate > 0.0 ? fmt::format("{:g} per s", src.rate)
                               : fmt::format("{:g} kg/s", src.mass_rate),
-               src.start);
+               src.start, src.link.empty() ? "" : ", moving with link '" + src.link + "'");
   for (const dem::ClumpTemplate& t : b.dem->templates())
     fmt::print(
         "  clump   {:<10} {} spheres of '{}', r = {:g} mm, {:g} mm long: {:.4g} g, principal "

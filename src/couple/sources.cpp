@@ -1,6 +1,8 @@
 // Particle sources in a run (see sources.h).
 #include "couple/sources.h"
 
+#include <numbers>
+
 #include <fmt/format.h>
 
 #include "core/error.h"
@@ -10,14 +12,21 @@ namespace tilth::couple {
 
 Sources::Sources(const model::Model& model) : model_(model) {
   if (!model.bed) return;
-  for (const dem::StreamSpec& s : model.bed->streams) streams_.emplace_back(*model.bed->dem, s);
+  for (const dem::StreamSpec& s : model.bed->streams) {
+    streams_.emplace_back(*model.bed->dem, s);
+    carried_.push_back({s.region, s.velocity});
+  }
   for (const model::NozzleModel& n : model.nozzles) nozzles_.emplace_back(*model.bed->dem, n.spray);
 }
 
 void Sources::emit(dem::State& bed, const mbd::Multibody* machine, double dt,
                    const LinkWalls* walls) {
   std::size_t made = 0;
-  for (dem::Stream& s : streams_) made += s.emit(bed);
+  for (std::size_t k = 0; k < streams_.size(); ++k) {
+    if (k < model_.stream_links.size() && model_.stream_links[k] >= 0)
+      carry_stream(k, *machine, bed.time);
+    made += streams_[k].emit(bed);
+  }
   if (machine) made += emit_nozzles(bed, *machine, dt, walls);
   // New particles get their liquid now, so the log's liquid account includes them at once.
   if (made > 0 && model_.bed->dem->spec().liquid) dem::init_liquid(*model_.bed->dem, bed);
@@ -57,6 +66,39 @@ void check_orifice_clear(const model::Model& model, const model::NozzleModel& nm
 }
 
 }  // namespace
+
+void Sources::carry_stream(std::size_t k, const mbd::Multibody& machine, double time) {
+  Carried& c = carried_[k];
+  const int link = model_.stream_links[k];
+  const mbd::LinkState ls = machine.link_state(link);
+  const Mat3 R = ls.pose.linear();
+  if (!c.placed) {
+    c.start = R;
+    c.placed = true;
+  }
+  // The box stays the region given only while the link does not turn (it is axis-aligned).
+  const double turned = Eigen::AngleAxisd(c.start.transpose() * R).angle();
+  if (turned > 1e-3) {
+    const scene::SourceSpec& src = model_.bed->spec.sources[k];
+    throw InputError(src.where,
+                     fmt::format("stream '{}' moves with link '{}', which has turned {:.3g} deg "
+                                 "at t = {:.6g} s: a stream's region is a box, carried only by a "
+                                 "link that does not turn (more than 1 mrad)",
+                                 src.name, src.link, turned * 180.0 / std::numbers::pi, time));
+  }
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 local((corner & 1) ? c.region.hi.x() : c.region.lo.x(),
+                     (corner & 2) ? c.region.hi.y() : c.region.lo.y(),
+                     (corner & 4) ? c.region.hi.z() : c.region.lo.z());
+    const Vec3 w = ls.pose * local;
+    lo = lo.cwiseMin(w);
+    hi = hi.cwiseMax(w);
+  }
+  // New particles move with the link's point at the region's centre, plus their own velocity.
+  const Vec3 centre = 0.5 * (lo + hi);
+  streams_[k].carry({lo, hi}, R * c.velocity + ls.v + ls.w.cross(centre - ls.com));
+}
 
 std::size_t Sources::emit_nozzles(dem::State& bed, const mbd::Multibody& machine, double dt,
                                   const LinkWalls* walls) {

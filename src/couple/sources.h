@@ -1,6 +1,7 @@
 // couple/sources: the scene's particle sources in a run. Streams (bed.sources) make their
-// particles on their own; nozzles (machine.nozzles) follow their link and open while their
-// window joint's angle is in the window. Called once per DEM step, before it.
+// particles on their own, in place or carried by a machine link; nozzles (machine.nozzles)
+// follow their link and open while their window joint's angle is in the window. Called once
+// per DEM step, before it.
 #pragma once
 
 #include <string>
@@ -37,10 +38,21 @@ class Sources {
  private:
   std::size_t emit_nozzles(dem::State& bed, const mbd::Multibody& machine, double dt,
                            const LinkWalls* walls);
+  // Places the region of stream k that moves with a link at the link's pose (sources.cpp).
+  void carry_stream(std::size_t k, const mbd::Multibody& machine, double time);
 
   const model::Model& model_;
   std::vector<dem::Stream> streams_;
   std::vector<dem::Nozzle> nozzles_;
+  // Streams carried by a link: region and velocity in the link's frame, and the link's
+  // orientation when this run (or resume) first placed them.
+  struct Carried {
+    dem::Box region;
+    Vec3 velocity = Vec3::Zero();
+    bool placed = false;
+    Mat3 start = Mat3::Identity();
+  };
+  std::vector<Carried> carried_;
 };
 
 }  // namespace tilth::couple

@@ -317,6 +317,20 @@ Model compile(const scene::SceneSpec& s) {
           fmt::format("link '{}' does not turn on a revolute joint: it cannot roll", r.link));
     m.roller_links.push_back(l);
   }
+  if (m.bed) {
+    for (const scene::SourceSpec& src : s.bed->sources) {
+      if (src.link.empty()) {
+        m.stream_links.push_back(-1);
+        continue;
+      }
+      if (!m.has_machine())
+        throw InputError(src.link_where,
+                         fmt::format("bed.sources.{}.link: the stream moves with a machine link, "
+                                     "and this scene has no machine",
+                                     src.name));
+      m.stream_links.push_back(link_or_fail(m.machine, src.link, src.link_where));
+    }
+  }
   if (m.bed && m.has_machine()) {
     for (const scene::NozzleSpec& nz : s.machine->nozzles) {
       NozzleModel nm;

@@ -80,6 +80,8 @@ struct Model {
   std::optional<BedModel> bed;  // the granular bed, when the scene has one
   std::vector<CoupledLink> coupled;
   std::vector<NozzleModel> nozzles;
+  // Per bed stream (bed->streams): the machine link it moves with, -1 for a fixed stream.
+  std::vector<int> stream_links;
   std::vector<int> roller_links;  // URDF link of each scene output.rollers entry
 
   bool has_machine() const { return scene.machine.has_value(); }

@@ -126,6 +126,9 @@ struct SourceSpec {
   double duration = 1e300;               // s
   Vec3 velocity = Vec3::Zero();          // m/s
   std::uint64_t seed = 1;
+  // A machine link the stream moves with: region and velocity are in its frame ("" = fixed).
+  std::string link;
+  SourceLocation link_where;
 };
 
 // bed.templates.NAME: a rigid clump of `spheres` equal spheres evenly along a line, end to

@@ -257,6 +257,65 @@ bed:
   EXPECT_NEAR(fell / law, 1.0, 1e-4);
 }
 
+// A stream carried by the block rig (bed.sources.NAME.link), pulled at 2 m/s 2.9 m above a
+// bin: its region moves with the block, so every sphere it made in 0.4 s lies in the x-range
+// of the region where the block is now (each moves on at the block's 2 m/s, made there with
+// it; none has landed), not spread over the 0.8 m travelled; each has vx = 2 m/s, the
+// block's, and its own -5 m/s down. Why 5 m/s at 100 Hz: a sphere leaves the 40 mm region
+// before the next is made, so none is made below one that would catch it up.
+TEST(Sources, StreamCarriedByALinkMakesItsParticlesWhereTheLinkIsWithItsVelocity) {
+  TempDir dir;
+  std::string path = dir.write(
+      "carried.yaml",
+      fmt::format(R"(tilth: 1
+time: {{end: 0.4 s}}
+{bed}  sources:
+    carried:
+      link: block
+      material: liquid
+      radius: 5 mm
+      region: {{lo: [-0.02 m, -0.05 m, 0.1 m], hi: [0.02 m, 0.05 m, 0.14 m]}}
+      velocity: [0, 0, -5 m/s]
+      rate: 100 Hz
+machine:
+  urdf: {urdf}
+  position: [0.1 m, 0.5 m, 2.9 m]
+  hitch: {{speed: 2 m/s, vertical: held}}
+)",
+                  fmt::arg("bed", testing::m1_wet_bed_head() +
+                                      R"(  bin: {size: [1.2 m, 1.0 m, 3.2 m], material: steel}
+  fill: {material: soil, radius: 10 mm, height: 0.03 m, settle: {max_time: 0.05 s}}
+)"),
+                  fmt::arg("urdf", testing::source_dir() + "/models/rigs/block.urdf")));
+  model::Model m = testing::compile_scene(path);
+  ASSERT_EQ(m.stream_links.size(), 1u);
+  EXPECT_EQ(m.machine.links[static_cast<std::size_t>(m.stream_links[0])].name, "block");
+  couple::BedReport report;
+  couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+  sim.advance(0.4);
+  const dem::State& s = sim.bed();
+  const int liquid = m.bed->dem->material_index("liquid");
+  const double x_now = 0.1 + 2.0 * sim.time();  // the block's origin
+  int made = 0;
+  double lo = 1e9, hi = -1e9;
+  for (std::size_t i = 0; i < s.n; ++i) {
+    if (s.material[i] != liquid) continue;
+    ++made;
+    lo = std::min(lo, s.x[i] - x_now);
+    hi = std::max(hi, s.x[i] - x_now);
+    EXPECT_NEAR(s.vx[i], 2.0, 1e-9);
+    EXPECT_NEAR(s.vy[i], 0.0, 1e-9);
+    EXPECT_LT(s.vz[i], -5.0);  // -5 m/s and falling
+  }
+  std::printf(
+      "carried stream: %d spheres, x from %.4f to %.4f m about the block (region "
+      "-0.02 .. 0.02 m, the centres within 15 mm)\n",
+      made, lo, hi);
+  EXPECT_GE(made, 39);  // 100 Hz x 0.4 s
+  EXPECT_GE(lo, -0.015 - 1e-6);
+  EXPECT_LE(hi, 0.015 + 1e-6);
+}
+
 // `--set machine.nozzles.NAME=~` leaves that nozzle out (how a strip of the M1 machine
 // drops the nozzles of the units it does not hold); the same entry written empty in the
 // scene file is still refused, at its place.

@@ -1,11 +1,14 @@
 #!/bin/sh
 # Runs a command under an X server of its own: Xvfb picks a free display number itself
 # (-displayfd) and says which when it is ready, so two runs at once cannot race for the same
-# number as `xvfb-run -a` can (CI at stop 28: "bad X server connection. DISPLAY=:99").
+# number as `xvfb-run -a` can. -noreset: by default an X server resets when its last client
+# disconnects, and pvpython connects, probes OpenGL, disconnects and connects again; under
+# load its second connection met the reset ("bad X server connection", CI at stop 28 with
+# xvfb-run; here, with two busy cores, 1 of 6 runs failed without it and 14 of 14 passed with it).
 # Usage: run_in_xvfb.sh COMMAND [ARGS...]; exits with the command's status.
 set -eu
 number_file=$(mktemp)
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$number_file" 2>"$number_file.log" &
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp -noreset 3>"$number_file" 2>"$number_file.log" &
 server=$!
 trap 'kill "$server" 2>/dev/null || true; rm -f "$number_file" "$number_file.log"' EXIT
 waited=0

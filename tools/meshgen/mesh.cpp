@@ -1,6 +1,8 @@
 // Closed triangle meshes: prism construction, STL bytes, closedness, mass properties.
 #include "mesh.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -45,6 +47,63 @@ void add_box(TriMesh& m, double x0, double x1, double y0, double y1, double z0, 
       m,
       oriented_rect({0.5 * (x0 + x1), 0.5 * (z0 + z1)}, {1, 0}, 0.5 * (x1 - x0), 0.5 * (z1 - z0)),
       y0, y1);
+}
+
+void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickness, double pitch,
+                        double turns, double phase, double y_start, int segments_per_turn) {
+  if (!(0.0 <= r_in && r_in < r_out) || !(thickness > 0.0) || !(turns > 0.0) ||
+      segments_per_turn < 3)
+    throw std::invalid_argument("add_helical_flight: bad sizes");
+  const int n = std::max(1, static_cast<int>(std::ceil(turns * segments_per_turn)));
+  const int base = static_cast<int>(mesh.vertices.size());
+  // The section's corners (radius, axial offset), in order around it.
+  const std::array<std::pair<double, double>, 4> corner{{{r_in, -0.5 * thickness},
+                                                         {r_out, -0.5 * thickness},
+                                                         {r_out, 0.5 * thickness},
+                                                         {r_in, 0.5 * thickness}}};
+  for (int i = 0; i <= n; ++i) {
+    const double f = turns * static_cast<double>(i) / n;
+    const double a = phase + 2.0 * std::numbers::pi * f;
+    for (const auto& [r, dy] : corner)
+      mesh.vertices.emplace_back(r * std::cos(a), y_start + pitch * f + dy, r * std::sin(a));
+  }
+  const int shell = mesh.shells++;
+  const std::size_t first = mesh.triangles.size();
+  auto v = [&](int i, int c) { return base + 4 * i + c; };
+  auto tri = [&](int a, int b, int c) {
+    mesh.triangles.push_back({a, b, c});
+    mesh.shell_of_triangle.push_back(shell);
+  };
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < 4; ++c) {
+      const int d = (c + 1) % 4;
+      // Why the upper face (c = 2) takes the other diagonal: a face's quads are twisted by the
+      // pitch, and split along opposite diagonals the two faces bulge apart and thicken the
+      // flight by 13 % (SPEC M4's, 72 chords a turn); along parallel ones they stay t apart.
+      if (c == 2) {
+        tri(v(i, c), v(i + 1, c), v(i, d));
+        tri(v(i + 1, c), v(i + 1, d), v(i, d));
+      } else {
+        tri(v(i, c), v(i + 1, c), v(i + 1, d));
+        tri(v(i, c), v(i + 1, d), v(i, d));
+      }
+    }
+  tri(v(0, 0), v(0, 1), v(0, 2));
+  tri(v(0, 0), v(0, 2), v(0, 3));
+  tri(v(n, 0), v(n, 2), v(n, 1));
+  tri(v(n, 0), v(n, 3), v(n, 2));
+  // Why a sign test: the winding above is outward for one handedness of the sweep; the
+  // shell's signed volume says which, and a negative one is turned inside out.
+  double six_v = 0.0;
+  for (std::size_t t = first; t < mesh.triangles.size(); ++t) {
+    const auto& [a, b, c] = mesh.triangles[t];
+    six_v += mesh.vertices[static_cast<std::size_t>(a)].dot(
+        mesh.vertices[static_cast<std::size_t>(b)].cross(
+            mesh.vertices[static_cast<std::size_t>(c)]));
+  }
+  if (six_v < 0.0)
+    for (std::size_t t = first; t < mesh.triangles.size(); ++t)
+      std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
 }
 
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments) {

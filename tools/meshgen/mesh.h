@@ -49,6 +49,13 @@ void add_cavity_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y
 // Axis-aligned box [x0, x1] x [y0, y1] x [z0, z1] as one closed shell.
 void add_box(TriMesh& mesh, double x0, double x1, double y0, double y1, double z0, double z1);
 
+// A screw flight about the y axis (SPEC M4's conveyor): the rectangle r_in .. r_out by
+// `thickness` along y, swept along a helix of `pitch` (y advance per turn, > 0: right-handed
+// about +y) for `turns` from angle `phase` (rad, from +x towards +z) at y = y_start, as one
+// closed shell with end caps; `segments_per_turn` chords per turn.
+void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickness, double pitch,
+                        double turns, double phase, double y_start, int segments_per_turn);
+
 // Polygon helpers, all counter-clockwise (x right, z up).
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments);
 // Rectangle of half-widths hu (along u) and hn (along n = u rotated +90 deg) about a centre.

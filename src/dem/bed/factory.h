@@ -80,6 +80,12 @@ class Stream {
   std::size_t emit(State& state);
   const SourceTally& tally() const { return tally_; }
   const StreamSpec& spec() const { return spec_; }
+  // Moves the region (same size or not) and sets the new particles' velocity: a stream
+  // carried by a machine link (couple/sources.cpp), called before emit.
+  void carry(const Box& region, const Vec3& velocity) {
+    spec_.region = region;
+    spec_.velocity = velocity;
+  }
   // Checkpoints: the random stream, the radius drawn ahead and the tally.
   void write_state(ByteWriter& out) const;
   void read_state(ByteReader& in);

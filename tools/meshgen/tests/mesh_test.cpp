@@ -2,8 +2,11 @@
 // binary STL round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <string>
 
 #include "m1_model.h"
 #include "mesh.h"
@@ -79,6 +82,44 @@ TEST(MeshMassProps, CylinderMatchesPolygonExactlyAndCircleWithinFaceting) {
   EXPECT_NEAR(mp.inertia(0, 0) / (mcyl * (3 * rm * rm + hm * hm) / 12), 1.0, 0.004);
   std::string why;
   EXPECT_TRUE(shells_closed(m, &why)) << why;
+}
+
+// SPEC M4's conveyor flight: 155 mm outer radius on a 45 mm shaft radius, 310 mm pitch,
+// 6 mm thick, two turns, 72 chords per turn. Pappus for a screw motion (the axial advance
+// lies in the section's plane and sweeps no volume): V = 2 pi r_c A per turn, A the section,
+// i.e. pi (R^2 - r^2) t per turn, and the mass lies at the radii of an annulus, so
+// Iyy = m (R^2 + r^2) / 2; for whole turns the centre of mass is on the axis. The chords
+// take 1 - sin(x)/x = 0.127 % of the volume (x = 2 pi / 72), as for a polygon (measured:
+// the same to 1e-12, with the faces' diagonals parallel; opposite ones gave +13 %).
+TEST(MeshMassProps, HelicalFlightMatchesPappusAndTheAnnulus) {
+  const double R = 155.0, r = 45.0, t = 6.0, pitch = 310.0, turns = 2.0, rho = 7861.0, s = 0.001;
+  for (const double phase : {0.0, kPi}) {
+    TriMesh m;
+    add_helical_flight(m, r, R, t, pitch, turns, phase, -100.0, 72);
+    std::string why;
+    EXPECT_TRUE(shells_closed(m, &why)) << why;
+    const MassProps mp = mass_properties(m, rho, s);
+    const double Rm = R * s, rm = r * s;
+    const double exact = kPi * (Rm * Rm - rm * rm) * t * s * turns;
+    const double x = 2 * kPi / 72;
+    std::printf("flight (phase %.3f): volume %.6g m^3, Pappus %.6g (%.4f %%; chords %.4f %%)\n",
+                phase, mp.volume, exact, 100 * (mp.volume / exact - 1),
+                -100 * (1 - std::sin(x) / x));
+    EXPECT_NEAR(mp.volume / exact - 1.0, -(1 - std::sin(x) / x), 2e-4);
+    EXPECT_NEAR(mp.inertia(1, 1) / (mp.mass * (Rm * Rm + rm * rm) / 2) - 1.0, 0.0, 2e-3);
+    EXPECT_NEAR(mp.com.x(), 0.0, 1e-3 * Rm);
+    EXPECT_NEAR(mp.com.z(), 0.0, 1e-3 * Rm);
+    // Axially in the middle, but for the chords: both faces' triangles lean with the pitch
+    // (measured 0.39 mm off the middle of 620 mm).
+    EXPECT_NEAR(mp.com.y(), (-100.0 + 0.5 * pitch * turns) * s, 0.5e-3);
+    double y_lo = 1e9, y_hi = -1e9;
+    for (const Vec3& p : m.vertices) {
+      y_lo = std::min(y_lo, p.y());
+      y_hi = std::max(y_hi, p.y());
+    }
+    EXPECT_NEAR(y_lo, -100.0 - t / 2, 1e-9);
+    EXPECT_NEAR(y_hi, -100.0 + pitch * turns + t / 2, 1e-9);
+  }
 }
 
 // A mesh with one face reversed is not closed-and-oriented, and its "volume" is wrong.
