@@ -205,6 +205,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
                       : b.bonds                ? "bonds (their stiffness per area and radius)"
                       : b.liquid               ? "a liquid (droplet sizes and contents)"
                       : !b.templates.empty()   ? "clumps (their shapes)"
+                      : b.drag                 ? "air drag (its area per mass)"
                       : b.density_scale != 1.0 ? "density scaling"
                                                : nullptr;
     if (why && a != 1.0)
