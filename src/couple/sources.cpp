@@ -6,16 +6,15 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/posed_box.h"
 #include "dem/liquid/liquid.h"
 
 namespace tilth::couple {
 
 Sources::Sources(const model::Model& model) : model_(model) {
   if (!model.bed) return;
-  for (const dem::StreamSpec& s : model.bed->streams) {
-    streams_.emplace_back(*model.bed->dem, s);
-    carried_.push_back({s.region, s.velocity});
-  }
+  for (const dem::StreamSpec& s : model.bed->streams) streams_.emplace_back(*model.bed->dem, s);
+  carried_.resize(streams_.size());
   for (const model::NozzleModel& n : model.nozzles) nozzles_.emplace_back(*model.bed->dem, n.spray);
 }
 
@@ -69,6 +68,7 @@ void check_orifice_clear(const model::Model& model, const model::NozzleModel& nm
 
 void Sources::carry_stream(std::size_t k, const mbd::Multibody& machine, double time) {
   Carried& c = carried_[k];
+  const dem::StreamSpec& given = model_.bed->streams[k];  // in the link's frame
   const int link = model_.stream_links[k];
   const mbd::LinkState ls = machine.link_state(link);
   const Mat3 R = ls.pose.linear();
@@ -86,18 +86,11 @@ void Sources::carry_stream(std::size_t k, const mbd::Multibody& machine, double 
                                  "link that does not turn (more than 1 mrad)",
                                  src.name, src.link, turned * 180.0 / std::numbers::pi, time));
   }
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 local((corner & 1) ? c.region.hi.x() : c.region.lo.x(),
-                     (corner & 2) ? c.region.hi.y() : c.region.lo.y(),
-                     (corner & 4) ? c.region.hi.z() : c.region.lo.z());
-    const Vec3 w = ls.pose * local;
-    lo = lo.cwiseMin(w);
-    hi = hi.cwiseMax(w);
-  }
+  Vec3 lo, hi;
+  posed_box_bounds(ls.pose, given.region.lo, given.region.hi, lo, hi);
   // New particles move with the link's point at the region's centre, plus their own velocity.
   const Vec3 centre = 0.5 * (lo + hi);
-  streams_[k].carry({lo, hi}, R * c.velocity + ls.v + ls.w.cross(centre - ls.com));
+  streams_[k].carry({lo, hi}, R * given.velocity + ls.v + ls.w.cross(centre - ls.com));
 }
 
 std::size_t Sources::emit_nozzles(dem::State& bed, const mbd::Multibody& machine, double dt,

@@ -44,11 +44,9 @@ class Sources {
   const model::Model& model_;
   std::vector<dem::Stream> streams_;
   std::vector<dem::Nozzle> nozzles_;
-  // Streams carried by a link: region and velocity in the link's frame, and the link's
-  // orientation when this run (or resume) first placed them.
+  // Streams carried by a link (their region and velocity, in the link's frame, are the
+  // model's): the link's orientation when this run (or resume) first placed them.
   struct Carried {
-    dem::Box region;
-    Vec3 velocity = Vec3::Zero();
     bool placed = false;
     Mat3 start = Mat3::Identity();
   };

@@ -134,14 +134,13 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     dem::DragSpec ds;
     ds.air_density = d->air_density;
     ds.coefficient.assign(static_cast<std::size_t>(nm), 0.0);
+    // One entry per material: the scene refuses a key given twice.
     for (const scene::AirDragSpec::Coefficient& c : d->coefficients) {
       const int mi = material_or_fail(b, c.material, c.where);
       if (mi == wall)
         throw InputError(c.where, fmt::format("'{}' is the bin's material: the air acts on "
                                               "particles, not on the bin",
                                               c.material));
-      if (ds.coefficient[static_cast<std::size_t>(mi)] > 0.0)
-        throw InputError(c.where, fmt::format("'{}' has a drag coefficient twice", c.material));
       ds.coefficient[static_cast<std::size_t>(mi)] = c.value;
     }
     ms.drag = ds;

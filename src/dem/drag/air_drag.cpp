@@ -48,6 +48,14 @@ namespace {
 // m/s^2, drag acceleration of a body of mass m with drag factor k = C rho S / 2 at velocity v.
 inline Vec3 drag_acceleration(double k, double m, const Vec3& v) { return -(k / m) * v.norm() * v; }
 
+// The velocity change of `kick` seconds of drag taken at the kick's midpoint velocity, that
+// estimated with `others` (the kick's other accelerations); accel(v) is the drag's.
+template <class Accel>
+Vec3 midpoint_drag(const Accel& accel, const Vec3& v, const Vec3& others, double kick) {
+  const Vec3 mid = v + 0.5 * kick * (others + accel(v));
+  return kick * accel(mid);
+}
+
 }  // namespace
 
 void drag_kick(const Model& model, State& s, double kick) {
@@ -62,11 +70,10 @@ void drag_kick(const Model& model, State& s, double kick) {
     const double c = d.coefficient[static_cast<std::size_t>(s.material[i])];
     if (c == 0.0 || s.is_member(i)) continue;
     const double k = c * half_rho * std::numbers::pi * s.radius[i] * s.radius[i];
-    const Vec3 v(s.vx[i], s.vy[i], s.vz[i]);
-    const Vec3 others = Vec3(s.fx[i], s.fy[i], s.fz[i]) / s.mass[i] + g;
-    // Midpoint: the drag at the velocity half way through the kick.
-    const Vec3 mid = v + 0.5 * kick * (others + drag_acceleration(k, s.mass[i], v));
-    const Vec3 dv = kick * drag_acceleration(k, s.mass[i], mid);
+    const double m = s.mass[i];
+    const Vec3 dv = midpoint_drag([&](const Vec3& v) { return drag_acceleration(k, m, v); },
+                                  Vec3(s.vx[i], s.vy[i], s.vz[i]),
+                                  Vec3(s.fx[i], s.fy[i], s.fz[i]) / m + g, kick);
     s.vx[i] += dv.x();
     s.vy[i] += dv.y();
     s.vz[i] += dv.z();
@@ -82,8 +89,7 @@ void drag_kick(const Model& model, State& s, double kick) {
       const double k = cd * half_rho * capsule_area(shape.radius, shape.span, along, v);
       return drag_acceleration(k, cl.mass[c], v);
     };
-    const Vec3 mid = cl.v[c] + 0.5 * kick * (cl.f[c] / cl.mass[c] + g + accel(cl.v[c]));
-    cl.v[c] += kick * accel(mid);
+    cl.v[c] += midpoint_drag(accel, cl.v[c], cl.f[c] / cl.mass[c] + g, kick);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/posed_box.h"
 #include "dem/mesh/closest_point.h"
 
 namespace tilth::dem {
@@ -31,16 +32,7 @@ void MeshWall::set_motion(const Iso3& pose, const Vec3& velocity, const Vec3& om
 }
 
 void MeshWall::world_bounds(Vec3& lo, Vec3& hi) const {
-  const Vec3& a = mesh_->grid().lo();
-  const Vec3& b = mesh_->grid().hi();
-  lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  hi = -lo;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 corner((k & 1) ? b.x() : a.x(), (k & 2) ? b.y() : a.y(), (k & 4) ? b.z() : a.z());
-    const Vec3 w = pose_ * corner;
-    lo = lo.cwiseMin(w);
-    hi = hi.cwiseMax(w);
-  }
+  posed_box_bounds(pose_, mesh_->grid().lo(), mesh_->grid().hi(), lo, hi);
 }
 
 void MeshWall::to_world(std::span<MeshContact> out) const {
