@@ -25,6 +25,7 @@
 #include "couple/mixing_metric.h"
 #include "couple/mixing_views.h"
 #include "couple/simulation.h"
+#include "couple/throwing_metric.h"
 #include "dem/bed/bed.h"
 #include "dem/bonds/bond_timestep.h"
 #include "dem/step.h"
@@ -130,8 +131,9 @@ void print_machine(const model::Model& m) {
 
 void print_bed(const model::BedModel& b) {
   const scene::BedSpec& s = b.spec;
-  fmt::print("bed       bin {:g} x {:g} x {:g} m, walls of '{}'\n", s.bin_hi.x() - s.bin_lo.x(),
-             s.bin_hi.y() - s.bin_lo.y(), s.bin_hi.z() - s.bin_lo.z(), s.wall_material);
+  fmt::print("bed       bin {:g} x {:g} x {:g} m, {} of '{}'\n", s.bin_hi.x() - s.bin_lo.x(),
+             s.bin_hi.y() - s.bin_lo.y(), s.bin_hi.z() - s.bin_lo.z(),
+             s.floor_only ? "a floor (open sides)" : "walls", s.wall_material);
   for (const auto& mat : s.materials)
     fmt::print("  material {:<10} density {:g} kg/m^3, G {:g} Pa, nu {:g}\n", mat.name, mat.density,
                mat.shear_modulus, mat.poisson);
@@ -352,6 +354,11 @@ int check_command(const RunOptions& opt) {
       couple::BedReport report;
       bed = couple::prepare_bed(*m.bed, report);
       fmt::print("particles {} in the tube\n", bed->n);
+    } else if (!m.bed->spec.fill && m.bed->spec.file.empty()) {
+      bed = std::make_unique<dem::State>();
+      fmt::print(
+          "particles none at the start (the bed's sources fill it: the cost below is "
+          "that of an empty bed)\n");
     } else if (!m.bed->spec.fill) {
       couple::throw_no_bed_file(*m.bed);
     } else {
@@ -503,11 +510,9 @@ void check_resumable(const RunOptions& opt, const model::Model& m, const couple:
 // metrics, DIR/mixing_index_cells.csv and a top view per space (a failed picture is said,
 // the figures are kept).
 void write_mixing_index(const model::Model& m, const couple::Simulation& sim, const fs::path& out,
-                        Summary& summary) {
+                        post::Json& metrics) {
   const couple::MixingResult r = couple::mixing_index_of(m, sim.bed(), sim.surface0());
-  post::Json metrics = post::Json::object();
   couple::add_mixing_metrics(r, metrics);
-  summary.set_metrics(metrics);
   couple::write_mixing_cells(r, (out / "mixing_index_cells.csv").string());
   if (!m.scene.metrics.mixing_index->images) return;
   try {
@@ -515,6 +520,22 @@ void write_mixing_index(const model::Model& m, const couple::Simulation& sim, co
   } catch (const render::RenderError& e) {
     std::cerr << "tilth: warning: the mixing index's top views were not drawn: " << e.what()
               << "\n";
+  }
+}
+
+// SPEC M4's throwing width and uniformity (scene metrics.throwing): summary.json's metrics,
+// the bins and every landed piece as CSV, and the stretch from above (a failed picture is
+// said, the figures are kept).
+void write_throwing(const model::Model& m, const couple::Simulation& sim, const fs::path& out,
+                    post::Json& metrics) {
+  const couple::ThrowingResult r = couple::throwing_of(m, *sim.landing(), sim.bed());
+  couple::add_throwing_metrics(r, metrics);
+  couple::write_throwing_csv(m, r, out.string());
+  if (!m.scene.metrics.throwing->image) return;
+  try {
+    couple::write_throwing_view(m, r, (out / "throwing.png").string());
+  } catch (const std::exception& e) {
+    std::cerr << "tilth: warning: the throwing view was not drawn: " << e.what() << "\n";
   }
 }
 
@@ -618,7 +639,12 @@ int run_command(const RunOptions& opt) {
                                out.string());
     return 128 + sig;
   }
-  if (m.scene.metrics.mixing_index) write_mixing_index(m, sim, out, summary);
+  if (m.scene.metrics.mixing_index || m.scene.metrics.throwing) {
+    post::Json metrics = post::Json::object();
+    if (m.scene.metrics.mixing_index) write_mixing_index(m, sim, out, metrics);
+    if (m.scene.metrics.throwing && sim.landing()) write_throwing(m, sim, out, metrics);
+    summary.set_metrics(metrics);
+  }
   summary.write("complete");
   if (m.scene.output.report) write_report_of(out.string());
   for (const std::string& w : summary.warnings()) std::cerr << "tilth: warning: " << w << "\n";

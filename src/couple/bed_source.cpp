@@ -98,6 +98,12 @@ std::unique_ptr<dem::State> make_tube(const model::BedModel& bed, BedReport& r,
 std::unique_ptr<dem::State> prepare_bed(const model::BedModel& bed, BedReport& r,
                                         const std::function<void(const std::string&)>& progress) {
   if (bed.spec.tube) return make_tube(bed, r, progress);
+  // Streams alone: the run starts with nothing in the bin.
+  if (!bed.spec.fill) {
+    r.settled = true;
+    if (progress) progress("bed: empty at the start (its sources fill it)");
+    return std::make_unique<dem::State>();
+  }
   auto t0 = std::chrono::steady_clock::now();
   const scene::BedSpec& b = bed.spec;
   const scene::FillSpec& f = *b.fill;
@@ -247,7 +253,8 @@ std::unique_ptr<dem::State> obtain_bed(const model::BedModel& bed, bool force, B
     }
     if (progress) progress(fmt::format("bed: {} was made by another recipe; preparing anew", file));
   }
-  if (!bed.spec.fill && !bed.spec.tube) throw_no_bed_file(bed);
+  // Without fill or tube: a bed of streams starts empty; a named file had to exist.
+  if (!bed.spec.fill && !bed.spec.tube && !file.empty()) throw_no_bed_file(bed);
   auto state = prepare_bed(bed, r, progress);
   if (!file.empty()) {
     std::filesystem::path dir = std::filesystem::path(file).parent_path();

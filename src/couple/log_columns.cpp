@@ -49,6 +49,9 @@ std::vector<std::string> log_columns(const model::Model& model) {
     if (model.bed->bonds)
       for (const char* b : {"bed.bonds", "bed.bonds_broken"}) c.emplace_back(b);
     for (const std::string& s : source_columns(model)) c.push_back(s);
+    // metrics.throwing: the landed stalk taken out of the bed so far (couple/landing.h).
+    if (model.scene.metrics.throwing)
+      for (const char* l : {"landed.count", "landed.mass"}) c.emplace_back(l);
   }
   return c;
 }

@@ -91,6 +91,10 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir, By
     *next = static_cast<long>(in.get<std::int64_t>());
   if (frames_) frames_->read_state(in);
   if (paraview_) paraview_->read_state(in);
+  if (landing_) {
+    landing_->read_state(in);
+    next_landing_step_ = static_cast<long>(in.get<std::int64_t>());
+  }
   if (!at_boundary()) in.fail("was not written between coupling intervals");
 }
 
@@ -112,6 +116,10 @@ void Simulation::write_state(ByteWriter& out) const {
     out.put(static_cast<std::int64_t>(next));
   if (frames_) frames_->write_state(out);
   if (paraview_) paraview_->write_state(out);
+  if (landing_) {
+    landing_->write_state(out);
+    out.put(static_cast<std::int64_t>(next_landing_step_));
+  }
 }
 
 void Simulation::add_wall_by_part(const WallByPart& before) {
@@ -166,6 +174,11 @@ void Simulation::set_up(const std::string& out_dir, bool resume, std::uint64_t l
   }
 
   columns_ = log_columns(model);
+  if (bed_ && model.scene.metrics.throwing) {
+    landing_ = std::make_unique<Landing>(model);
+    landing_every_steps_ =
+        std::max(1L, std::lround(model.scene.metrics.throwing->every / model.base_dt()));
+  }
   if (model.bed) {
     auto s = std::make_unique<Sources>(model);
     if (!s->empty()) sources_ = std::move(s);
@@ -259,6 +272,7 @@ std::vector<double> Simulation::sample() const {
       v.push_back(static_cast<double>(bonds_->broken));
     }
     if (sources_) sources_->sample(v);
+    if (landing_) landing_->sample(v);
   }
   return v;
 }
@@ -277,6 +291,12 @@ void Simulation::log_row() {
 }
 
 void Simulation::probes() {
+  // Before the log row: the row counts what this sweep took out.
+  if (landing_ && steps_ >= next_landing_step_) {
+    Timed t(wall_.log);
+    landing_->sweep(*bed_);
+    next_landing_step_ += landing_every_steps_;
+  }
   if (steps_ >= next_log_step_) {
     Timed t(wall_.log);
     log_row();

@@ -10,6 +10,7 @@
 
 #include "core/byte_io.h"
 #include "couple/frame_probe.h"
+#include "couple/landing.h"
 #include "couple/link_walls.h"
 #include "couple/paraview_probe.h"
 #include "couple/sources.h"
@@ -92,6 +93,8 @@ class Simulation {
   // Closest approach of the contact links to the bin's walls in the window; null without
   // a bed or contact links.
   const WallClearance* wall_clearance() const { return clearance_.get(); }
+  // The landed stalk (metrics.throwing), or nullptr.
+  const Landing* landing() const { return landing_.get(); }
   int frames_written() const { return frames_ ? frames_->written() : 0; }
   int paraview_written() const { return paraview_ ? paraview_->written() : 0; }
   const WallByPart& wall_by_part() const { return wall_; }
@@ -144,6 +147,9 @@ class Simulation {
   WallByPart wall_;
   bool interrupted_ = false;
   std::unique_ptr<ParaviewProbe> paraview_;
+  std::unique_ptr<Landing> landing_;  // metrics.throwing
+  long next_landing_step_ = 0;
+  long landing_every_steps_ = 0;
   long next_paraview_step_ = 0;
   long paraview_every_steps_ = 0;
 };

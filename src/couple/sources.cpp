@@ -72,9 +72,23 @@ void Sources::carry_stream(std::size_t k, const mbd::Multibody& machine, double 
   const int link = model_.stream_links[k];
   const mbd::LinkState ls = machine.link_state(link);
   const Mat3 R = ls.pose.linear();
+  Vec3 lo, hi;
+  posed_box_bounds(ls.pose, given.region.lo, given.region.hi, lo, hi);
   if (!c.placed) {
     c.start = R;
     c.placed = true;
+    // A factory outside the domain would make particles that leave as they are made.
+    const dem::Box& d = model_.bed->dem->domain();
+    if ((lo.array() < d.lo.array()).any() || (hi.array() > d.hi.array()).any()) {
+      const scene::SourceSpec& src = model_.bed->spec.sources[k];
+      throw InputError(
+          src.where, fmt::format("stream '{}' moves with link '{}' and starts at [{:.4g}, "
+                                 "{:.4g}, {:.4g}] .. [{:.4g}, {:.4g}, {:.4g}] m, not inside the "
+                                 "bed's domain [{:.4g}, {:.4g}, {:.4g}] .. [{:.4g}, {:.4g}, "
+                                 "{:.4g}] m (the bin, 1 m above it)",
+                                 src.name, src.link, lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(),
+                                 d.lo.x(), d.lo.y(), d.lo.z(), d.hi.x(), d.hi.y(), d.hi.z()));
+    }
   }
   // The box stays the region given only while the link does not turn (it is axis-aligned).
   const double turned = Eigen::AngleAxisd(c.start.transpose() * R).angle();
@@ -86,8 +100,6 @@ void Sources::carry_stream(std::size_t k, const mbd::Multibody& machine, double 
                                  "link that does not turn (more than 1 mrad)",
                                  src.name, src.link, turned * 180.0 / std::numbers::pi, time));
   }
-  Vec3 lo, hi;
-  posed_box_bounds(ls.pose, given.region.lo, given.region.hi, lo, hi);
   // New particles move with the link's point at the region's centre, plus their own velocity.
   const Vec3 centre = 0.5 * (lo + hi);
   streams_[k].carry({lo, hi}, R * given.velocity + ls.v + ls.w.cross(centre - ls.com));

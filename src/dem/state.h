@@ -73,13 +73,16 @@ struct State {
   std::vector<double> liquid, liquid_initial;
   bool liquid_unset = false;  // a particle was added since the liquid was last given out
 
-  double time = 0.0;                  // s
-  std::uint64_t steps = 0;            // steps taken
-  std::uint32_t next_id = 0;          // id the next added particle gets
-  std::uint64_t removed = 0;          // particles that left the domain
-  double removed_mass = 0.0;          // kg, their mass
-  double removed_liquid = 0.0;        // kg, liquid they held
-  std::uint64_t spent = 0;            // liquid particles absorbed to the end and removed
+  double time = 0.0;            // s
+  std::uint64_t steps = 0;      // steps taken
+  std::uint32_t next_id = 0;    // id the next added particle gets
+  std::uint64_t removed = 0;    // particles that left the domain
+  double removed_mass = 0.0;    // kg, their mass
+  double removed_liquid = 0.0;  // kg, liquid they held
+  std::uint64_t spent = 0;      // liquid particles absorbed to the end and removed
+  // Clump ids to take out at the next neighbour build, not counted as removed (landed stalk
+  // a probe keeps the record of: couple/landing.h); emptied by the build.
+  std::vector<std::uint32_t> retire;
   bool forces_valid = false;          // f, t hold the forces of the current positions
   double max_overlap_fraction = 0.0;  // -, max d/(R_i+R_j) of the last step
   // The largest |v_t| dt / R (sliding speed) of any mesh contact so far: how far a part's

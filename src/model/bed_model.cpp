@@ -109,7 +109,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   std::vector<bool> in_particles(static_cast<std::size_t>(nm), false);
   if (bm.fill_material >= 0) {
     in_particles[static_cast<std::size_t>(bm.fill_material)] = true;
-  } else {
+  } else if (!b.file.empty()) {
     // A bed from a file may hold any material but the walls': every such pair is needed.
     for (int a = 0; a < nm; ++a) in_particles[static_cast<std::size_t>(a)] = a != wall;
   }
@@ -183,9 +183,10 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
         throw InputError(src.templ_where,
                          fmt::format("no template '{}' in bed.templates", src.templ));
       const dem::ClumpTemplate& t = ms.templates[static_cast<std::size_t>(st.templ)];
-      if (((src.region[1] - src.region[0]).array() < 2.0 * t.extent).any())
+      if (!src.centres_only && ((src.region[1] - src.region[0]).array() < 2.0 * t.extent).any())
         throw InputError(src.where, fmt::format("the region must be larger than one '{}' clump "
-                                                "({:g} m across) in x, y and z",
+                                                "({:g} m across) in x, y and z, or give "
+                                                "place: centres",
                                                 t.name, 2.0 * t.extent));
       st.material = t.material;
     } else {
@@ -198,6 +199,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     st.start = src.start;
     st.duration = src.duration;
     st.velocity = src.velocity;
+    st.centres_only = src.centres_only;
     st.seed = src.seed;
     bm.streams.push_back(st);
     // (A template's spheres are among the kinds already.)
@@ -290,7 +292,20 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   ms.domain.lo = b.bin_lo - Vec3(0.0, 0.0, 0.05);
   ms.domain.hi = Vec3(b.bin_hi.x(), b.bin_hi.y(), std::max(b.bin_hi.z(), fill_top) + 1.0);
   dem::Box bin{b.bin_lo, Vec3(b.bin_hi.x(), b.bin_hi.y(), ms.domain.hi.z())};
-  dem::add_box_walls(ms, bin, wall, false);
+  // A fixed stream must make its particles inside the domain (carried ones: couple/sources).
+  for (const scene::SourceSpec& src : b.sources)
+    if (src.link.empty() && ((src.region[0].array() < ms.domain.lo.array()).any() ||
+                             (src.region[1].array() > ms.domain.hi.array()).any()))
+      throw InputError(src.where,
+                       fmt::format("stream '{}': its region is not inside the bed's domain "
+                                   "[{:g}, {:g}, {:g}] .. [{:g}, {:g}, {:g}] m (the bin, 1 m "
+                                   "above it)",
+                                   src.name, ms.domain.lo.x(), ms.domain.lo.y(), ms.domain.lo.z(),
+                                   ms.domain.hi.x(), ms.domain.hi.y(), ms.domain.hi.z()));
+  if (b.floor_only)
+    ms.planes.push_back({"floor", bin.lo, Vec3::UnitZ(), wall});
+  else
+    dem::add_box_walls(ms, bin, wall, false);
 
   if (b.fill) {
     bm.kinds.push_back({bm.fill_material, b.fill->radius * (1.0 - b.fill->radius_spread)});

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "model/link_pattern.h"
 #include "model/model.h"
 
 namespace tilth::model {
@@ -151,6 +152,7 @@ void valve_of_nozzle(const Model& m, const scene::MachineSpec& ms, const scene::
 // The machine half of the Model: URDF, drives, passive joints, loops, start state.
 void compile_machine(Model& m, const scene::SceneSpec& s) {
   m.machine = load_urdf(s.machine->urdf);
+  m.patterns = apply_patterns(m.machine, s.machine->patterns);
   const Machine& mc = m.machine;
 
   std::vector<bool> driven(mc.joints.size(), false);
@@ -377,6 +379,10 @@ Model compile(const scene::SceneSpec& s) {
         throw InputError(
             c.where, fmt::format("link '{}' has no collision mesh to touch the bed with", c.link));
       m.coupled.push_back(cl);
+      // A patterned link's copies touch the bed as it does.
+      for (const PatternLinks& pl : m.patterns)
+        if (pl.original == cl.link)
+          for (int copy : pl.copies) m.coupled.push_back({copy, cl.material});
     }
   }
   return m;

@@ -8,6 +8,7 @@
 
 #include "model/bed_model.h"
 #include "model/kinematics.h"
+#include "model/link_pattern.h"
 #include "model/machine.h"
 #include "scene/spec.h"
 
@@ -79,6 +80,8 @@ struct Model {
 
   std::optional<BedModel> bed;  // the granular bed, when the scene has one
   std::vector<CoupledLink> coupled;
+  // machine.patterns: the links each made (copies appended to machine.links).
+  std::vector<PatternLinks> patterns;
   std::vector<NozzleModel> nozzles;
   // Per bed stream (bed->streams): the machine link it moves with, -1 for a fixed stream.
   std::vector<int> stream_links;

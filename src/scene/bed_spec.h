@@ -126,6 +126,8 @@ struct SourceSpec {
   double duration = 1e300;               // s
   Vec3 velocity = Vec3::Zero();          // m/s
   std::uint64_t seed = 1;
+  // place: centres: the region bounds clumps' centres of mass, not their spheres.
+  bool centres_only = false;
   // A machine link the stream moves with: region and velocity are in its frame ("" = fixed).
   std::string link;
   SourceLocation link_where;
@@ -177,6 +179,9 @@ struct BedSpec {
   Vec3 bin_hi = Vec3::Zero();  // m
   std::string wall_material;
   SourceLocation wall_where;
+  // bin.walls: floor: only the floor is a wall (SPEC M4's field plate); what crosses the
+  // bin's sides leaves the domain, counted (State::removed_mass), instead of bouncing back.
+  bool floor_only = false;
   std::optional<FillSpec> fill;
   std::optional<TubeSpec> tube;    // instead of fill: a bonded straw and the like
   std::optional<BondsSpec> bonds;  // absent: no bonds, nothing allocated for them

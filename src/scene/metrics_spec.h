@@ -1,5 +1,6 @@
 // MetricsSpec: the published metrics a scene computes at the end of its run (summary.json
-// `metrics`), as plain SI structs. Today: SPEC M1's mixing index (metrics/mixing_index.h).
+// `metrics`), as plain SI structs: SPEC M1's mixing index (metrics/mixing_index.h) and M4's
+// throwing width and uniformity (metrics/throwing.h).
 #pragma once
 
 #include <optional>
@@ -34,8 +35,31 @@ struct MixingIndexSpec {
   bool images = true;  // DIR/mixing_index/NAME.png, a top view of each space
 };
 
+// metrics.throwing: SPEC M4's throwing width and uniformity of the landed stalk
+// (metrics/throwing.h; what counts as landed: couple/landing.h). Travel is along world +x;
+// the throw goes along `direction` (+y or -y) from the origin line x = any, y = origin_y.
+struct ThrowingSpec {
+  SourceLocation where;
+  std::string material;  // the clumps counted (the stalk)
+  SourceLocation material_where;
+  double origin_y = 0.0;      // m, the origin line of the distances (the wheel's axis)
+  double direction = -1.0;    // -1: the throw goes towards -y (to the right of +x travel), +1
+  double bin_width = 0.025;   // m, SPEC M4
+  int bins = 82;              // SPEC M4
+  double share = 0.95;        // SPEC M4
+  double along_from = 0.0;    // m, where the sampled stretch of travel starts (world x)
+  double along_length = 5.0;  // m, SPEC M4
+  int along_bins = 5;         // SPEC M4
+  double rest_speed = 0.05;   // m/s: every member slower than this ...
+  double height = 0.03;       // m: ... and the centre this close to the floor: landed
+  bool remove = true;         // landed stalk leaves the bed, its mass kept in the record
+  double every = 0.01;        // s between landing sweeps
+  bool image = true;          // DIR/throwing.png, the stretch from above by landed mass
+};
+
 struct MetricsSpec {
   std::optional<MixingIndexSpec> mixing_index;
+  std::optional<ThrowingSpec> throwing;
 };
 
 }  // namespace tilth::scene

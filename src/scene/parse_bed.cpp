@@ -158,6 +158,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   b.bin_hi = b.bin_lo + size;
   b.wall_material = bin.string("material");
   b.wall_where = bin.where("material");
+  b.floor_only = bin.choice("walls", {"box", "floor"}, "box") == "floor";
   bin.finish();
   if (auto fr = r.optional_map("fill")) {
     b.fill = read_fill(*fr, size.z());
@@ -230,9 +231,11 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
     b.file = p.lexically_normal().string();
   }
   r.finish();
-  if (!b.fill && !b.tube && b.file.empty())
+  // A bed of streams alone starts empty (SPEC M4: the stalk comes from its factories).
+  if (!b.fill && !b.tube && b.file.empty() && b.sources.empty())
     r.fail("fill",
-           "a bed needs a fill: or a tube: (how to make it) or a file: (a bed saved before)");
+           "a bed needs a fill: or a tube: (how to make it), a file: (a bed saved before), "
+           "or sources: (it starts empty)");
   return b;
 }
 

@@ -72,11 +72,54 @@ MixingIndexSpec read_mixing_index(Reader r, const std::optional<BedSpec>& bed) {
   return m;
 }
 
+ThrowingSpec read_throwing(Reader r, const std::optional<BedSpec>& bed) {
+  ThrowingSpec t;
+  t.where = r.where();
+  if (!bed) r.fail("material", "the throwing metrics count a bed's clumps: the scene needs a bed:");
+  t.material = r.string("material");
+  t.material_where = r.where("material");
+  const auto& mats = bed->materials;
+  if (std::none_of(mats.begin(), mats.end(),
+                   [&](const MaterialSpec& ms) { return ms.name == t.material; }))
+    r.fail("material", fmt::format("'{}' is not a bed material", t.material));
+  if (std::none_of(bed->templates.begin(), bed->templates.end(),
+                   [&](const TemplateSpec& ts) { return ts.material == t.material; }))
+    r.fail("material", fmt::format("no template of bed.templates is made of '{}': the throwing "
+                                   "metrics count clumps (a stalk)",
+                                   t.material));
+  t.origin_y = r.quantity("origin_y", dim::kLength);
+  const std::string dir = r.choice("direction", {"+y", "-y"}, "-y");
+  t.direction = dir == "+y" ? 1.0 : -1.0;
+  t.bin_width = r.quantity_or("bin_width", dim::kLength, t.bin_width, Range::positive());
+  t.bins = r.integer_or("bins", t.bins, 1, 100000);
+  t.share = r.quantity_or("share", dim::kNone, t.share, {0.0, 1.0, true});
+  t.along_from = r.quantity("along_from", dim::kLength);
+  t.along_length = r.quantity_or("along_length", dim::kLength, t.along_length, Range::positive());
+  t.along_bins = r.integer_or("along_bins", t.along_bins, 2, 100000);
+  t.rest_speed = r.quantity_or("rest_speed", dim::kVelocity, t.rest_speed, Range::positive());
+  t.height = r.quantity_or("height", dim::kLength, t.height, Range::positive());
+  t.remove = r.boolean_or("remove", t.remove);
+  t.every = r.quantity_or("every", dim::kTime, t.every, Range::positive());
+  t.image = r.boolean_or("image", t.image);
+  if (t.remove && bed->liquid)
+    r.fail("remove",
+           "landed clumps cannot leave a wet bed (their liquid would go unaccounted): "
+           "give remove: false");
+  if (t.along_from < bed->bin_lo.x() || t.along_from + t.along_length > bed->bin_hi.x() + 1e-9)
+    r.fail("along_from", fmt::format("the stretch x = {:g} .. {:g} m is not inside the bin's "
+                                     "{:g} .. {:g} m",
+                                     t.along_from, t.along_from + t.along_length, bed->bin_lo.x(),
+                                     bed->bin_hi.x()));
+  r.finish();
+  return t;
+}
+
 }  // namespace
 
 MetricsSpec read_metrics(Reader r, const std::optional<BedSpec>& bed) {
   MetricsSpec m;
   if (auto mi = r.optional_map("mixing_index")) m.mixing_index = read_mixing_index(*mi, bed);
+  if (auto th = r.optional_map("throwing")) m.throwing = read_throwing(*th, bed);
   r.finish();
   return m;
 }

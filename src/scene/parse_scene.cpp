@@ -1,9 +1,11 @@
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
 
 #include "scene/parse_bed.h"
 #include "scene/parse_metrics.h"
+#include "scene/parse_param_limits.h"
 #include "scene/parse_sources.h"
 #include "scene/spec.h"
 
@@ -131,6 +133,14 @@ MachineSpec read_machine(Reader r) {
     cr.finish();
     m.contacts.push_back(c);
   }
+  for (auto& [name, pr] : r.named_maps("patterns")) {
+    PatternSpec p{name, pr.where(), pr.string("link"), pr.where("link"), 1, pr.where("count")};
+    const double count = pr.quantity("count", dim::kNone, Range::between(1.0, 360.0));
+    if (count != std::floor(count)) pr.fail("count", "must be a whole number of copies");
+    p.count = static_cast<int>(count);
+    pr.finish();
+    m.patterns.push_back(p);
+  }
   for (auto& [name, nr] : r.named_maps("nozzles")) m.nozzles.push_back(read_nozzle(name, nr));
   for (auto& [name, vr] : r.named_maps("valves")) m.valves.push_back(read_valve_set(name, vr));
   // A nozzle names its valve alone, so a valve name may be in one set only.
@@ -202,6 +212,7 @@ SceneSpec parse_scene(const Document& doc) {
                                    version, kFormatVersion));
   s.name = root.string_or("name", std::filesystem::path(doc.file()).stem().string());
   root.map("params", false);  // read by the Document
+  check_param_limits(doc, root);
   s.gravity = root.vec3_or("gravity", dim::kAcceleration, s.gravity);
   s.time = read_time(root.map("time"));
   if (auto mr = root.optional_map("machine")) s.machine = read_machine(*mr);

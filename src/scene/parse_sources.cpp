@@ -44,6 +44,9 @@ SourceSpec read_source(const std::string& name, Reader r) {
   if (r.has("duration")) s.duration = r.quantity("duration", dim::kTime, Range::positive());
   s.velocity = r.vec3_or("velocity", dim::kVelocity, Vec3::Zero());
   s.seed = static_cast<std::uint64_t>(r.integer_or("seed", 1, 0, 2147483647));
+  s.centres_only = r.choice("place", {"whole", "centres"}, "whole") == "centres";
+  if (s.centres_only && s.templ.empty())
+    r.fail("place", "place: centres is for clumps (a template:); spheres lie wholly inside");
   if (r.has("link")) {
     s.link = r.string("link");
     s.link_where = r.where("link");

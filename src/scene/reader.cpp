@@ -1,5 +1,7 @@
 #include "scene/reader.h"
 
+#include <cmath>
+
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -237,7 +239,13 @@ int Reader::integer_or(const std::string& key, int fallback, int min, int max) {
   if (!has(key)) return fallback;
   YAML::Node n = child(key);
   int value = 0;
-  if (!n.IsScalar() || !YAML::convert<int>::decode(n, value)) fail(key, "expected an integer");
+  if (!n.IsScalar()) fail(key, "expected an integer");
+  if (!YAML::convert<int>::decode(n, value)) {
+    // A parameter or an expression of them ($seed * 3 + 1): a whole, dimensionless number.
+    const double q = to_quantity(n, key, dim::kNone, {});
+    if (q != std::floor(q) || std::abs(q) > 2147483647.0) fail(key, "expected an integer");
+    value = static_cast<int>(q);
+  }
   if (value < min || value > max)
     fail(key, fmt::format("{} is out of range: must be from {} to {}", value, min, max));
   return value;

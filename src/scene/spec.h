@@ -83,6 +83,18 @@ struct ContactSpec {
   SourceLocation material_where;
 };
 
+// machine.patterns.NAME: a circular pattern, as CAD has it: `count` copies in all of a link
+// on a fixed joint, turned evenly about its parent link's joint axis (M4: the throwing
+// wheel's blades from one blade, so the blade count is a scene parameter, not a model).
+struct PatternSpec {
+  std::string name;
+  SourceLocation where;
+  std::string link;
+  SourceLocation link_where;
+  int count = 1;
+  SourceLocation count_where;
+};
+
 // machine.nozzles.NAME: droplets from a point on a link into a cone or flat fan, while
 // open (always, or while a joint's angle is inside a window).
 struct NozzleSpec {
@@ -141,6 +153,7 @@ struct MachineSpec {
   std::vector<JointSpec> joints;
   std::vector<LoopSpec> loops;
   std::vector<ContactSpec> contacts;
+  std::vector<PatternSpec> patterns;
   std::vector<NozzleSpec> nozzles;
   std::vector<ValveSetSpec> valves;
   HitchSpec hitch;

@@ -75,6 +75,12 @@ SourceLocation override_place(const StudyFile& s, const std::string& origin) {
 // The summary's metrics (scene metrics:, docs/scene-format.md) a response may name.
 std::set<std::string> metric_values(const scene::MetricsSpec& metrics) {
   std::set<std::string> v;
+  if (metrics.throwing)
+    for (const char* k :
+         {"throwing_width_m", "throwing_uniformity", "throwing_thrown_kg",
+          "throwing_beyond_bins_kg", "throwing_short_of_origin_kg", "landed_in_stretch_kg",
+          "landed_outside_stretch_kg", "landed_pieces", "not_landed_kg", "left_domain_kg"})
+      v.insert(std::string("metrics.") + k);
   if (!metrics.mixing_index) return v;
   v.insert({"metrics.mixing_index", "metrics.mixing_index_cv"});
   for (const scene::MixingSpaceSpec& sp : metrics.mixing_index->spaces) {

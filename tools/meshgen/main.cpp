@@ -9,6 +9,7 @@
 #include "bending_rig.h"
 #include "m1_machine.h"
 #include "m1_model.h"
+#include "m4_side_throw.h"
 #include "test_rigs.h"
 
 int main(int argc, char** argv) {
@@ -24,8 +25,8 @@ int main(int argc, char** argv) {
       report = true;
     } else {
       std::cerr << "usage: tilth_meshgen --out REPO_ROOT [--report]\n"
-                   "  writes meshes/{m1_tossing,m1_machine,rigs}/*.stl and "
-                   "models/{m1_tossing,m1_machine,rigs}/*.urdf "
+                   "  writes meshes/{m1_tossing,m1_machine,m4_side_throw,rigs}/*.stl and "
+                   "models/{m1_tossing,m1_machine,m4_side_throw,rigs}/*.urdf "
                    "under REPO_ROOT;\n  --report prints the geometry figures.\n";
       return arg == "--help" ? 0 : 2;
     }
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
       files.merge(generate_rigs());
       files.merge(generate_bending_rig());
       files.merge(generate_m1_machine());
+      files.merge(generate_m4_machine());
       for (const auto& [rel, bytes] : files) {
         const fs::path path = fs::path(out) / rel;
         fs::create_directories(path.parent_path());
@@ -56,7 +58,8 @@ int main(int argc, char** argv) {
       std::cout << report_text(build_unit(psi), "m1_unit (reference)") << "\n"
                 << report_text(build_unit(0.0), "m1_unit_ad_vertical (psi = 0)") << "\n"
                 << rigs_report_text(build_rigs()) << "\n"
-                << m1_machine_report_text(build_m1_machine());
+                << m1_machine_report_text(build_m1_machine()) << "\n"
+                << m4_machine_report_text(build_m4_machine());
     }
   } catch (const std::exception& e) {
     std::cerr << "tilth_meshgen: " << e.what() << "\n";

@@ -107,7 +107,7 @@ Stream::Stream(const Model& model, const StreamSpec& spec)
     if (static_cast<std::size_t>(spec.templ) >= model.templates().size())
       throw InputError({}, "dem: stream: no valid clump template");
     const ClumpTemplate& t = model.templates()[static_cast<std::size_t>(spec.templ)];
-    if ((room.array() < 2.0 * t.extent).any())
+    if (!spec.centres_only && (room.array() < 2.0 * t.extent).any())
       throw InputError({}, fmt::format("dem: stream: the region is smaller than one '{}' clump "
                                        "({:.4g} m across)",
                                        t.name, 2.0 * t.extent));
@@ -127,7 +127,7 @@ Stream::Stream(const Model& model, const StreamSpec& spec)
 bool Stream::place_clump(State& s, std::vector<std::uint32_t>& nearby) {
   const ClumpTemplate& t = model_->templates()[static_cast<std::size_t>(spec_.templ)];
   const Box& b = spec_.region;
-  const double e = t.extent;
+  const double e = spec_.centres_only ? 0.0 : t.extent;
   // Why 30 tries: as for spheres (below).
   for (int attempt = 0; attempt < 30; ++attempt) {
     const Vec3 p(b.lo.x() + e + rng_.unit() * (b.hi.x() - b.lo.x() - 2 * e),
@@ -163,7 +163,10 @@ std::size_t Stream::emit(State& s) {
   double r_new = clumps ? 0.0 : spec_.size.largest();
   if (clumps)
     for (double r : tp->radius) r_new = std::max(r_new, r);
-  std::vector<std::uint32_t> nearby = near(s, b.lo, b.hi, r_new);
+  // Clumps placed by their centres reach one extent past the region.
+  const double reach = clumps && spec_.centres_only ? tp->extent : 0.0;
+  std::vector<std::uint32_t> nearby =
+      near(s, b.lo - Vec3::Constant(reach), b.hi + Vec3::Constant(reach), r_new);
   std::size_t made = 0;
   while (clumps && owed_next()) {
     if (!place_clump(s, nearby)) {

@@ -40,6 +40,9 @@ struct StreamSpec {
   double duration = std::numeric_limits<double>::infinity();  // s
   Vec3 velocity = Vec3::Zero();                               // m/s of every new particle
   std::uint64_t seed = 1;
+  // Clumps: the region bounds their centres of mass, not their spheres (a factory smaller
+  // than its particle, as SPEC M4's 100 mm deep ones for a 126 mm stalk).
+  bool centres_only = false;
 };
 
 enum class SprayPattern : std::uint8_t {

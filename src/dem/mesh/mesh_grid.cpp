@@ -18,7 +18,7 @@ MeshGrid::MeshGrid(std::span<const Vec3> vertices,
                    std::span<const std::uint8_t> active, double cell_size) {
   const std::size_t nt = tris.size();
   bool any = false;
-  double size_sum = 0.0;
+  std::vector<double> mid_extent;
   std::size_t n_active = 0;
   lo_ = Vec3::Constant(0.0);
   hi_ = Vec3::Constant(0.0);
@@ -38,7 +38,11 @@ MeshGrid::MeshGrid(std::span<const Vec3> vertices,
       lo_ = lo_.cwiseMin(tlo);
       hi_ = hi_.cwiseMax(thi);
     }
-    size_sum += (thi - tlo).maxCoeff();
+    // A triangle's middle extent: its width for a long strip (a trough's facet, 2 m by
+    // 15 mm), where its longest would make cells that hold the whole trough.
+    Vec3 e = thi - tlo;
+    std::sort(e.data(), e.data() + 3);
+    mid_extent.push_back(e[1]);
     ++n_active;
   }
   tri_lo_cell_.assign(nt, {0, 0, 0});
@@ -49,7 +53,11 @@ MeshGrid::MeshGrid(std::span<const Vec3> vertices,
   }
   const Vec3 ext = hi_ - lo_;
   double h = cell_size;
-  if (!(h > 0.0)) h = size_sum / static_cast<double>(n_active);
+  if (!(h > 0.0)) {
+    const auto mid = mid_extent.begin() + static_cast<std::ptrdiff_t>(mid_extent.size() / 2);
+    std::nth_element(mid_extent.begin(), mid, mid_extent.end());
+    h = *mid;
+  }
   if (!(h > 0.0)) h = std::max(ext.maxCoeff(), 1e-12);
   // Why the cap: a fine cell size on a large, coarse mesh would waste memory on empty cells.
   const double cap = static_cast<double>(std::max<std::size_t>(4096, 32 * n_active));

@@ -17,7 +17,8 @@ class MeshGrid {
   MeshGrid() = default;
 
   // Bins every triangle whose `active` flag is set into the cells its bounding box overlaps.
-  // cell_size <= 0 picks one from the mean triangle size, capped so the grid stays small
+  // cell_size <= 0 picks the median of the triangles' middle bounding-box extents (a long
+  // strip counts by its width), enlarged so the grid stays small
   // (at most max(4096, 32 * triangles) cells).
   MeshGrid(std::span<const Vec3> vertices, std::span<const std::array<std::uint32_t, 3>> tris,
            std::span<const std::uint8_t> active, double cell_size);

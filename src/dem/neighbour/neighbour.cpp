@@ -156,9 +156,10 @@ void restore_history(State& s, const std::uint32_t* new_of_old) {
   }
 }
 
-// Drops particles outside the domain (counted as removed) and spent liquid particles
-// (dem/liquid/liquid.h: counted as spent), keeping the order of the rest; kept[i] gets the new
-// index of particle i, or kNone.
+// Drops particles outside the domain (counted as removed), spent liquid particles
+// (dem/liquid/liquid.h: counted as spent) and the clumps of State::retire (counted by whoever
+// retired them), keeping the order of the rest; kept[i] gets the new index of particle i, or
+// kNone.
 void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& kept) {
   const Box& d = model.domain();
   const std::size_t before = s.n;
@@ -168,9 +169,16 @@ void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& ke
   std::uint64_t spent = 0;
   double mass_out = 0.0;
   // A clump leaves whole when one of its members does.
-  const std::vector<std::uint8_t> clump_out = clumps_outside(d, s);
+  std::vector<std::uint8_t> clump_out = clumps_outside(d, s);
+  std::vector<std::uint8_t> retired(s.retire.empty() ? 0 : s.clumps.next_id, 0);
+  for (std::uint32_t c : s.retire) retired[c] = 1;
   // remove_where asks once per particle, in index order.
   s.remove_where([&](std::size_t i) {
+    const bool is_retired = !retired.empty() && s.is_member(i) && retired[s.body[i]];
+    if (is_retired) {
+      kept[i] = kNone;
+      return true;
+    }
     const bool is_spent = wet && liquid_spent(model, s, i);
     const bool out = !is_spent && (!d.contains(s.x[i], s.y[i], s.z[i]) ||
                                    (s.is_member(i) && clump_out[s.body[i]]));
@@ -188,7 +196,11 @@ void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& ke
   });
   s.removed_mass += mass_out;
   s.spent += spent;
-  if (s.clumps.size() > 0) drop_clumps(s, clump_out);
+  if (s.clumps.size() > 0) {
+    for (std::uint32_t c : s.retire) clump_out[c] = 1;
+    drop_clumps(s, clump_out);
+  }
+  s.retire.clear();
 }
 
 // Drops the pairs of two members of one clump from the list (they are one rigid body).

@@ -1,0 +1,138 @@
+# SPEC M4 whole: the side-throwing cotton-stalk device (models/m4_side_throw: the double-flight
+# screw conveyor in its trough, the outlet duct, the throwing wheel with `blades` rubber
+# blades) pulled at 2.2 m/s over the soil plate; SPEC's three stalk factories stand for the
+# crushing rotor's output (the rotor is left out: nothing of it but its throw reaches the
+# conveyor). At the end: SPEC's throwing width and uniformity of the landed stalk (issue 13;
+# docs/models/m4_side_throw.md has the assumptions, the study and the costs).
+#   tilth check scenes/m4_side_throw.yaml   (what it will cost, before starting)
+#   tilth run scenes/m4_side_throw.yaml
+# The study: tilth study scenes/studies/m4_side_throw.yaml.
+#
+# What this scene gives up for its hour (2 threads), each measured in the model's page:
+#   - the stalk's shear modulus is SPEC's / 100 (6.9 MPa; the step 10x longer): the
+#     `stalk_modulus` study of docs/models/m4_side_throw.md says what it moves;
+#   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove):
+#     `--set metrics.throwing.remove=false` keeps it (the same page compares the two);
+#   - only the travel the metrics need: 4.2 s (9.2 m of the plate's 20 m), the 5 m stretch
+#     from 4.3 m on, where the throw is steady.
+tilth: 1
+name: m4_side_throw
+
+params:
+  wheel_speed: 400 rpm        # SPEC M4 (300-500)
+  blades: 4                   # SPEC M4 (2-4)
+  conveyor_speed: 800 rpm     # SPEC M4 (800-1200)
+  forward_speed: 2.2 m/s      # SPEC M4
+  seed: 1                     # the factories' random streams (repeats)
+  # The factories' share of SPEC's feed: 4.5 t/ha of stalk over 2.1 m at the forward speed
+  # is 0.45 kg/m^2 x 2.1 m x 2.2 m/s = 2.079 kg/s, a third each.
+  factory_rate: 0.45 kg/m^2 * 2.1 m * $forward_speed / 3
+  stalk_modulus: 6.9e7 Pa     # SPEC M4's 0.69 GPa / 10 (see above)
+  # The frame's origin is the conveyor axis at the middle of the working width, 650 mm up.
+  machine_y: 1.05 m
+  wheel_y: $machine_y + 1.225 m    # the wheel's axis (models/m4_side_throw/m4_side_throw.urdf)
+
+param_limits:
+  blades: {min: 2, max: 4}    # SPEC M4: 2-4 rubber blades
+  wheel_speed: {above: 0 rpm} # a wheel that does not turn throws nothing
+
+time:
+  end: 4.2 s
+  coupling: 1
+
+bed:
+  dt: 0.2 rayleigh
+  materials:
+    # SPEC M4 gives no stalk density: 600 kg/m^3 assumed (green cotton stalk); the spheres'
+    # density is set so that a 12-sphere clump weighs what the 7 x 126 mm cylinder of
+    # 600 kg/m^3 does (2.91 g): 600 x 4.849e-6 / (12 x 1.796e-7) = 1350 kg/m^3.
+    stalk: {density: 1350 kg/m^3, shear_modulus: $stalk_modulus, poisson: 0.35}
+    steel: {density: 7850 kg/m^3, shear_modulus: 79.4e9 Pa, poisson: 0.30}    # SPEC M4 (45#)
+    soil: {density: 1800 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.25}      # SPEC M4
+    # Assumed; a hard rubber (2 MPa) lets a stalk hitting a blade at 7 m/s 0.9 of a sphere
+    # radius deep (the run refuses): 10 MPa, docs/models/m4_side_throw.md.
+    rubber: {density: 1200 kg/m^3, shear_modulus: 1.0e7 Pa, poisson: 0.45}
+  pairs:
+    # SPEC M4; stalk-stalk and stalk-soil friction and rolling are not given: chosen (0.5,
+    # 0.05; 0.6, 0.05) and named in docs/models/m4_side_throw.md.
+    stalk-stalk: {restitution: 0.45, friction: 0.5, rolling_friction: 0.05}
+    stalk-steel: {restitution: 0.50, friction: 0.45, rolling_friction: 0.05}
+    stalk-soil: {restitution: 0.2, friction: 0.6, rolling_friction: 0.05}
+    stalk-rubber: {restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
+  bin:
+    # The field plate: a soil floor, open sides (stalk thrown past them leaves, counted);
+    # x: the 9.2 m of travel run; y: the plate under the machine and 0.6 m beyond each side.
+    origin: [0, -0.6 m, 0]
+    size: [12 m, 3.4 m, 1.2 m]
+    material: soil
+    walls: floor
+  templates:
+    stalk: {material: stalk, spheres: 12, radius: 3.5 mm, length: 126 mm}   # SPEC M4
+  drag:
+    materials: {stalk: {coefficient: 0.36}}   # SPEC M4's C_a
+  sources:
+    # SPEC M4: three 300 x 100 x 100 mm factories evenly across the width, on the rotor
+    # housing's tangent behind its top, moving with the machine; the stalk leaves along the
+    # tangent, back and down into the trough, at 5 m/s (assumed: SPEC gives no speed).
+    factory_1:
+      link: frame
+      template: stalk
+      place: centres          # SPEC's factory is shallower than the stalk is long
+      region: {lo: [0.24 m, -0.85 m, 0.12 m], hi: [0.34 m, -0.55 m, 0.22 m]}
+      velocity: [-4.33 m/s, 0, -2.5 m/s]
+      mass_rate: $factory_rate
+      seed: $seed * 3 + 1
+    factory_2:
+      link: frame
+      template: stalk
+      place: centres          # SPEC's factory is shallower than the stalk is long
+      region: {lo: [0.24 m, -0.15 m, 0.12 m], hi: [0.34 m, 0.15 m, 0.22 m]}
+      velocity: [-4.33 m/s, 0, -2.5 m/s]
+      mass_rate: $factory_rate
+      seed: $seed * 3 + 2
+    factory_3:
+      link: frame
+      template: stalk
+      place: centres          # SPEC's factory is shallower than the stalk is long
+      region: {lo: [0.24 m, 0.55 m, 0.12 m], hi: [0.34 m, 0.85 m, 0.22 m]}
+      velocity: [-4.33 m/s, 0, -2.5 m/s]
+      mass_rate: $factory_rate
+      seed: $seed * 3 + 3
+
+machine:
+  urdf: ../models/m4_side_throw/m4_side_throw.urdf
+  position: [0.5 m, $machine_y, 0.65 m]
+  patterns:
+    blades: {link: blade, count: $blades}
+  drives:
+    conveyor: {joint: conveyor, speed: $conveyor_speed, max_torque: 3000 N*m}
+    wheel: {joint: wheel, speed: $wheel_speed, max_torque: 1000 N*m}
+  contacts:
+    frame: {material: steel}
+    screw: {material: steel}
+    wheel: {material: steel}
+    blade: {material: rubber}
+  hitch:
+    speed: $forward_speed
+    vertical: held
+
+metrics:
+  # SPEC M4: 82 bins of 25 mm from the wheel's axis to the right of travel, over 5 m of
+  # travel; 5 bins of 1000 mm along it for the uniformity.
+  throwing:
+    material: stalk
+    origin_y: $wheel_y
+    direction: -y
+    along_from: 4.3 m
+    rest_speed: 0.05 m/s
+    height: 30 mm
+
+output:
+  log_every: 10 ms
+  stats_from: 1.5 s           # the throw steady (docs/models/m4_side_throw.md)
+  frames:
+    every: 0.25 s
+    width: 1280
+    height: 720
+    camera: iso
+    color: speed

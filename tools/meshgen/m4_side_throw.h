@@ -1,0 +1,63 @@
+// SPEC M4's side-throwing device, as far as the scene needs it: the double-flight screw
+// conveyor in its trough with the outlet at the left end, and the throwing wheel under the
+// outlet with one rubber blade (the scene's machine.patterns makes 2, 3 or 4 of it) in its
+// casing. The
+// crushing rotor is left out: the scene's three stalk factories stand for its output.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "m1_model.h"
+
+namespace tilth::meshgen {
+
+// Sizes in mm. Frame origin on the conveyor axis at the middle of the working width; x
+// travel, y left (the conveyor carries to +y), z up.
+struct M4Layout {
+  double width = 2100.0;         // SPEC M4 working width: the trough's feed length
+  double screw_d = 310.0;        // SPEC M4
+  double shaft_d = 90.0;         // SPEC M4
+  double pitch = 310.0;          // SPEC M4
+  double clearance = 16.0;       // SPEC M4, flight tip to trough
+  double flight_t = 4.0;         // assumed: 4 mm steel flights
+  double wall_t = 4.0;           // assumed: 4 mm steel trough
+  double back_wall_top = 400.0;  // assumed: the trough's rear wall and cover, above the axis
+  double housing_front = 420.0;  // assumed: the rotor housing's front wall, ahead of the axis
+  // Assumed: the outlet, the trough's bottom open full width, reaching one stalk length and
+  // more past the flights' end, so that no stalk is pinned between them and the end wall.
+  double outlet_len = 350.0;
+  double screw_into_outlet = 155.0;  // the flights end half a pitch over the outlet
+  double axis_height = 650.0;        // assumed: conveyor axis above the ground
+  double disc_d = 280.0;             // SPEC M4
+  double disc_t = 8.0;               // assumed
+  double disc_height = 250.0;        // SPEC M4: the disc above the ground
+  double blade_r_in = 30.0;          // assumed: the blade from the hub ...
+  double blade_h = 80.0;             // assumed: ... 80 mm tall ...
+  double blade_t = 10.0;             // assumed: ... 10 mm thick rubber
+  double funnel_half_x = 100.0;      // the funnel under the outlet narrows to +/- this in x ...
+  double funnel_gap = 30.0;          // ... and ends this far above the blades
+  // The wheel's casing (assumed; SPEC names none): a ring 20 mm outside the blades' tips, as
+  // tall as the blades and 25 mm more, open over the sector the stalk leaves through. The
+  // wheel turns counter-clockwise seen from above: stalk carried along the casing leaves at
+  // the sector's start along the tangent, which at 180 deg is -y (the right of travel).
+  double casing_gap = 10.0;
+  double casing_open_from_deg = 170.0;
+  double casing_open_to_deg = 260.0;
+  double rubber_density = 1200.0;  // kg/m^3, assumed
+  int segments = 72;
+};
+
+struct M4Machine {
+  M4Layout lay;
+  LinkPart frame, screw, wheel, blade;
+  Vec3 screw_origin = Vec3::Zero();         // m, in the frame
+  Vec3 wheel_origin = Vec3::Zero();         // m, in the frame: the disc's top face on its axis
+  double outlet_y0 = 0.0, outlet_y1 = 0.0;  // mm
+};
+
+M4Machine build_m4_machine(const M4Layout& lay = {});
+std::map<std::string, std::string> generate_m4_machine();
+std::string m4_machine_report_text(const M4Machine& m);
+
+}  // namespace tilth::meshgen
