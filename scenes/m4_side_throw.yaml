@@ -13,8 +13,8 @@
 #     `stalk_modulus` study of docs/models/m4_side_throw.md says what it moves;
 #   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove):
 #     `--set metrics.throwing.remove=false` keeps it (the same page compares the two);
-#   - only the travel the metrics need: 4.2 s (9.2 m of the plate's 20 m), the 5 m stretch
-#     from 4.3 m on, where the throw is steady.
+#   - only the travel the metrics need: 3.9 s (8.6 m of the plate's 20 m), the 5 m stretch
+#     from 4.0 m on, where the throw is steady.
 tilth: 1
 name: m4_side_throw
 
@@ -37,7 +37,10 @@ param_limits:
   wheel_speed: {above: 0 rpm} # a wheel that does not turn throws nothing
 
 time:
-  end: 4.2 s
+  # The stretch's stalk lands about 1 m ahead of the wheel (the machine's 2.2 m/s it keeps
+  # in the air and sliding): the wheel is at 3.0 m at 1.14 s, at 8.0 m at 3.4 s, and the last
+  # of the stretch's stalk is at rest half a second later.
+  end: 3.9 s
   coupling: 1
 
 bed:
@@ -49,15 +52,19 @@ bed:
     stalk: {density: 1350 kg/m^3, shear_modulus: $stalk_modulus, poisson: 0.35}
     steel: {density: 7850 kg/m^3, shear_modulus: 79.4e9 Pa, poisson: 0.30}    # SPEC M4 (45#)
     soil: {density: 1800 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.25}      # SPEC M4
-    # Assumed; a hard rubber (2 MPa) lets a stalk hitting a blade at 7 m/s 0.9 of a sphere
-    # radius deep (the run refuses): 10 MPa, docs/models/m4_side_throw.md.
-    rubber: {density: 1200 kg/m^3, shear_modulus: 1.0e7 Pa, poisson: 0.45}
+    # Assumed, and stiffened: the blades get the stalk's own (reduced) modulus. With a casing
+    # about the wheel, blades of a hard rubber's 2 MPa and of 10 MPa let stalk sheared at its
+    # lip 0.9 of a sphere's radius deep and the run refused; the casing is gone since, and
+    # a softer blade is not yet retried (docs/models/m4_side_throw.md).
+    rubber: {density: 1200 kg/m^3, shear_modulus: $stalk_modulus, poisson: 0.45}
   pairs:
-    # SPEC M4; stalk-stalk and stalk-soil friction and rolling are not given: chosen (0.5,
-    # 0.05; 0.6, 0.05) and named in docs/models/m4_side_throw.md.
-    stalk-stalk: {restitution: 0.45, friction: 0.5, rolling_friction: 0.05}
+    # SPEC M4; the stalk-stalk and stalk-soil frictions it does not give are SPEC M1's
+    # straw-straw and straw-soil ones (0.64, 0.37; 0.50, 0.29), the nearest measured pairs.
+    # Why not a stalk's 0.05 of rolling on steel: a stalk rolls on soil 10 m and more at
+    # 0.05 before it rests (docs/models/m4_side_throw.md).
+    stalk-stalk: {restitution: 0.45, friction: 0.64, rolling_friction: 0.37}
     stalk-steel: {restitution: 0.50, friction: 0.45, rolling_friction: 0.05}
-    stalk-soil: {restitution: 0.2, friction: 0.6, rolling_friction: 0.05}
+    stalk-soil: {restitution: 0.2, friction: 0.50, rolling_friction: 0.29}
     stalk-rubber: {restitution: 0.3, friction: 0.5, rolling_friction: 0.05}
   bin:
     # The field plate: a soil floor, open sides (stalk thrown past them leaves, counted);
@@ -123,13 +130,13 @@ metrics:
     material: stalk
     origin_y: $wheel_y
     direction: -y
-    along_from: 4.3 m
+    along_from: 4.0 m
     rest_speed: 0.05 m/s
     height: 30 mm
 
 output:
   log_every: 10 ms
-  stats_from: 1.5 s           # the throw steady (docs/models/m4_side_throw.md)
+  stats_from: 1.2 s           # the throw steady (docs/models/m4_side_throw.md)
   frames:
     every: 0.25 s
     width: 1280

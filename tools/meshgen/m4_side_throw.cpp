@@ -135,18 +135,7 @@ M4Machine build_m4_machine(const M4Layout& lay) {
       const double z0 = -std::sqrt(ri * ri - x0 * x0), z1 = -std::sqrt(ri * ri - x1 * x1);
       add_prism_y(frame, ccw({{x0, -ro}, {x1, -ro}, {x1, z1}, {x0, z0}}), y0, y0 + t);
     }
-  // The casing about the wheel's axis, built along y and turned up (y -> z).
   const Vec3 axis_at(0.0, 0.5 * (m.outlet_y0 + m.outlet_y1), disc_top);
-  TriMesh casing;
-  const double cr = lay.disc_d / 2 + lay.casing_gap;
-  const double open0 = lay.casing_open_from_deg * kPi / 180.0;
-  const double open1 = lay.casing_open_to_deg * kPi / 180.0;
-  // Turned up, the sector's angle a (x-z) lands at -a about z: build it from -a1 to -a0.
-  add_annulus_y(casing, {0, 0}, cr, cr + t, -(2 * kPi + open0), -open1, 48, -lay.disc_t - 2.0,
-                lay.blade_h + 25.0);
-  y_up(casing);
-  for (Vec3& v : casing.vertices) v += axis_at;
-  append_mesh(frame, casing);
   m.frame = steel_part("frame", std::move(frame));
 
   // The screw: shaft and two flights half a turn apart, from the feed end past the outlet.

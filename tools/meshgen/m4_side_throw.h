@@ -1,7 +1,7 @@
 // SPEC M4's side-throwing device, as far as the scene needs it: the double-flight screw
 // conveyor in its trough with the outlet at the left end, and the throwing wheel under the
-// outlet with one rubber blade (the scene's machine.patterns makes 2, 3 or 4 of it) in its
-// casing. The
+// outlet with one rubber blade (the scene's machine.patterns makes 2, 3 or 4 of it), open
+// all round (SPEC names no casing; one with rigid blades shears stalk at its lip). The
 // crushing rotor is left out: the scene's three stalk factories stand for its output.
 #pragma once
 
@@ -37,13 +37,6 @@ struct M4Layout {
   double blade_t = 10.0;             // assumed: ... 10 mm thick rubber
   double funnel_half_x = 100.0;      // the funnel under the outlet narrows to +/- this in x ...
   double funnel_gap = 30.0;          // ... and ends this far above the blades
-  // The wheel's casing (assumed; SPEC names none): a ring 20 mm outside the blades' tips, as
-  // tall as the blades and 25 mm more, open over the sector the stalk leaves through. The
-  // wheel turns counter-clockwise seen from above: stalk carried along the casing leaves at
-  // the sector's start along the tangent, which at 180 deg is -y (the right of travel).
-  double casing_gap = 10.0;
-  double casing_open_from_deg = 170.0;
-  double casing_open_to_deg = 260.0;
   double rubber_density = 1200.0;  // kg/m^3, assumed
   int segments = 72;
 };
