@@ -1,20 +1,23 @@
 # SPEC M4 whole: the side-throwing cotton-stalk device (models/m4_side_throw: the double-flight
-# screw conveyor in its trough, the outlet duct, the throwing wheel with `blades` rubber
+# screw conveyor in its trough, the outlet and funnel, the throwing wheel with `blades` rubber
 # blades) pulled at 2.2 m/s over the soil plate; SPEC's three stalk factories stand for the
 # crushing rotor's output (the rotor is left out: nothing of it but its throw reaches the
 # conveyor). At the end: SPEC's throwing width and uniformity of the landed stalk (issue 13;
 # docs/models/m4_side_throw.md has the assumptions, the study and the costs).
 #   tilth check scenes/m4_side_throw.yaml   (what it will cost, before starting)
 #   tilth run scenes/m4_side_throw.yaml
-# The study: tilth study scenes/studies/m4_side_throw.yaml.
+# The study: tilth study scenes/studies/m4_wheel_speed.yaml (and m4_blades.yaml).
 #
-# What this scene gives up for its hour (2 threads), each measured in the model's page:
-#   - the stalk's shear modulus is SPEC's / 100 (6.9 MPa; the step 10x longer): the
-#     `stalk_modulus` study of docs/models/m4_side_throw.md says what it moves;
-#   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove):
-#     `--set metrics.throwing.remove=false` keeps it (the same page compares the two);
+# Not yet within the hour a default run should take here: a run is over two hours on the
+# 2-core VM (docs/models/m4_side_throw.md, "Cost"). What it gives up so far, none of it
+# measured against the metric yet (no run has reached the end):
+#   - the stalk's shear modulus is SPEC's / 10 (69 MPa; the step 3.2x longer); SPEC / 100
+#     stopped at once with stalk 0.9 of a radius into the screw's 13 m/s flight tips;
+#   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove);
+#     `--set metrics.throwing.remove=false` keeps it there, the check of that choice;
 #   - only the travel the metrics need: 3.9 s (8.6 m of the plate's 20 m), the 5 m stretch
-#     from 4.0 m on, where the throw is steady.
+#     from 4.0 m on, where the throw is assumed steady (the runs so far say the conveyor
+#     fills for longer than that: to be measured).
 tilth: 1
 name: m4_side_throw
 

@@ -8,7 +8,10 @@
 namespace tilth::scene {
 
 void check_param_limits(const Document& doc, Reader& root) {
-  for (auto& [name, lr] : root.named_maps("param_limits")) {
+  // Why not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  for (auto& entry : root.named_maps("param_limits")) {
+    const std::string& name = entry.first;
+    Reader& lr = entry.second;
     const Param* p = doc.find_param(name);
     if (!p)
       throw InputError(

@@ -33,7 +33,7 @@ bed:
   materials:
     stalk: {{density: 1350 kg/m^3, shear_modulus: 6.9e7 Pa, poisson: 0.35}}
     steel: {{density: 7850 kg/m^3, shear_modulus: 79.4e9 Pa, poisson: 0.30}}
-    rubber: {{density: 1200 kg/m^3, shear_modulus: 1.0e7 Pa, poisson: 0.45}}
+    rubber: {{density: 1200 kg/m^3, shear_modulus: 6.9e7 Pa, poisson: 0.45}}
     soil: {{density: 1800 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.25}}
   pairs:
     stalk-stalk: {{restitution: 0.45, friction: 0.5, rolling_friction: 0.05}}

@@ -37,7 +37,7 @@ struct M4Layout {
   double blade_t = 10.0;             // assumed: ... 10 mm thick rubber
   double funnel_half_x = 100.0;      // the funnel under the outlet narrows to +/- this in x ...
   double funnel_gap = 30.0;          // ... and ends this far above the blades
-  double rubber_density = 1200.0;  // kg/m^3, assumed
+  double rubber_density = 1200.0;    // kg/m^3, assumed
   int segments = 72;
 };
 
