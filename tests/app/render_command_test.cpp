@@ -1,6 +1,8 @@
 // tilth render on a saved bed file, through the real binary with DISPLAY unset.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -33,7 +35,9 @@ TEST(RenderCommand, DrawsASavedBedAndCutsItWithASlab) {
   render::Image img = render::read_png(png);
   EXPECT_EQ(img.width, 200);
   EXPECT_EQ(img.height, 120);
-  const std::uint8_t* corner = pixel(img, 199, 60);
+  // Copies: `img` is read again below, which frees the pixels these would point into.
+  const std::array<std::uint8_t, 3> corner{pixel(img, 199, 60)[0], pixel(img, 199, 60)[1],
+                                           pixel(img, 199, 60)[2]};
   const std::uint8_t* centre = pixel(img, 100, 60);
   // The framing puts the sphere in the middle: its pixel differs from the background.
   EXPECT_GT(std::abs(centre[0] - corner[0]) + std::abs(centre[1] - corner[1]) +
