@@ -90,8 +90,8 @@ void write_throwing_csv(const model::Model& m, const ThrowingResult& r, const st
   post::write_atomically(dir + "/throwing_uniformity_bins.csv", u);
   std::string l = "t_s,x_m,y_m,distance_m,mass_kg,in_stretch\n";
   for (const LandedPiece& p : r.landed)
-    l += fmt::format("{:.5f},{:.5f},{:.5f},{:.5f},{:.9g},{}\n", p.t, p.x, p.y,
-                     (p.y - t.origin_y) * t.direction, p.mass, in_stretch(t, p) ? 1 : 0);
+    l += fmt::format("{:.5f},{:.5f},{:.5f},{:.5f},{:.9g},{}\n", p.t, p.x, p.y, distance_of(t, p),
+                     p.mass, in_stretch(t, p) ? 1 : 0);
   post::write_atomically(dir + "/landed.csv", l);
 }
 
@@ -102,7 +102,7 @@ void write_throwing_view(const model::Model& m, const ThrowingResult& r, const s
   std::vector<double> cell(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), 0.0);
   for (const LandedPiece& p : r.landed) {
     if (!in_stretch(t, p)) continue;
-    const double d = (p.y - t.origin_y) * t.direction;
+    const double d = distance_of(t, p);
     const auto ix = static_cast<int>(std::floor((p.x - t.along_from) / t.bin_width));
     const auto iy = static_cast<int>(std::floor(d / t.bin_width));
     if (ix < 0 || ix >= nx || iy < 0 || iy >= ny) continue;

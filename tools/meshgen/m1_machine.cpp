@@ -18,16 +18,6 @@ constexpr double kDeg = 180.0 / kPi;
 const std::string kMeshDir = "meshes/m1_machine/";
 const std::string kUrdfPath = "models/m1_machine/m1_machine.urdf";
 
-// Appends mesh m moved by offset (mm), keeping its shells.
-void append(TriMesh& into, const TriMesh& m, const Vec3& offset) {
-  const int base = static_cast<int>(into.vertices.size());
-  for (const Vec3& v : m.vertices) into.vertices.push_back(v + offset);
-  for (const auto& t : m.triangles)
-    into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-  for (int s : m.shell_of_triangle) into.shell_of_triangle.push_back(s + into.shells);
-  into.shells += m.shells;
-}
-
 // A square tube of outer size `size` and wall `wall` along y, its section turned to u (the
 // unit frame's crossbar section, for the main beam's ends).
 void add_square_tube_y(TriMesh& m, Pt2 c, Pt2 u, double size, double wall, double y0, double y1) {
@@ -81,7 +71,7 @@ M1Machine build_m1_machine(const M1MachineLayout& lay) {
     // Pairs lag each other by 120 deg: valve k (open for the encoder's k-th third of the
     // turn, on a pair-1 crank) then opens at the same point of pair k's own cycle.
     m.phase.push_back(-2.0 * kPi / 3.0 * (m.pair.back() - 1));
-    append(frame, m.unit.frame.mesh, {0, y, 0});
+    append_mesh(frame, m.unit.frame.mesh, {0, y, 0});
     // The crankshaft: unit k's crank carries the shaft to the next unit's crank arm.
     TriMesh crank = m.unit.crank.mesh;
     if (k + 1 < lay.units)
@@ -113,7 +103,7 @@ M1Machine build_m1_machine(const M1MachineLayout& lay) {
     add_box(frame, lay.pivot_x - hb, lay.pivot_x + hb, y0, y0 + p.tube,
             lay.pivot_z + rs.press_bar_z - rs.press_bar / 2, beam.z - hb);
   }
-  append(frame, m.press.press_frame.mesh, {lay.pivot_x, 0, lay.pivot_z});
+  append_mesh(frame, m.press.press_frame.mesh, {lay.pivot_x, 0, lay.pivot_z});
   m.frame = steel_part("frame", std::move(frame));
 
   // Grid: square bars hanging from a top rail, leaning back.

@@ -47,16 +47,6 @@ void add_annulus_y(TriMesh& m, Pt2 c, double ri, double ro, double a0, double a1
   }
 }
 
-// Appends `part` to `into`, keeping its shells.
-void append_mesh(TriMesh& into, const TriMesh& part) {
-  const int base = static_cast<int>(into.vertices.size());
-  for (const Vec3& v : part.vertices) into.vertices.push_back(v);
-  for (const auto& tr : part.triangles)
-    into.triangles.push_back({tr[0] + base, tr[1] + base, tr[2] + base});
-  for (int sh : part.shell_of_triangle) into.shell_of_triangle.push_back(sh + into.shells);
-  into.shells += part.shells;
-}
-
 // The trough: the U to the outlet, the rear wall and the end walls; the outlet's bottom is
 // open across the whole trough.
 TriMesh trough_mesh(const M4Layout& lay, double y_lo, double y_hi, double out_y0) {

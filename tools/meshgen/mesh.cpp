@@ -49,6 +49,15 @@ void add_box(TriMesh& m, double x0, double x1, double y0, double y1, double z0, 
       y0, y1);
 }
 
+void append_mesh(TriMesh& into, const TriMesh& part, const Vec3& offset) {
+  const int base = static_cast<int>(into.vertices.size());
+  for (const Vec3& v : part.vertices) into.vertices.push_back(v + offset);
+  for (const auto& t : part.triangles)
+    into.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (int s : part.shell_of_triangle) into.shell_of_triangle.push_back(s + into.shells);
+  into.shells += part.shells;
+}
+
 void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickness, double pitch,
                         double turns, double phase, double y_start, int segments_per_turn) {
   if (!(0.0 <= r_in && r_in < r_out) || !(thickness > 0.0) || !(turns > 0.0) ||

@@ -56,6 +56,9 @@ void add_box(TriMesh& mesh, double x0, double x1, double y0, double y1, double z
 void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickness, double pitch,
                         double turns, double phase, double y_start, int segments_per_turn);
 
+// Appends mesh `part` moved by `offset` (the mesh unit) to `into`, keeping its shells.
+void append_mesh(TriMesh& into, const TriMesh& part, const Vec3& offset = Vec3::Zero());
+
 // Polygon helpers, all counter-clockwise (x right, z up).
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments);
 // Rectangle of half-widths hu (along u) and hn (along n = u rotated +90 deg) about a centre.
