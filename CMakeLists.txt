@@ -10,6 +10,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Why: the same objects go into the program and into libtilth.so (the public API, Python).
+# -fno-semantic-interposition keeps GCC inlining across functions as in a non-PIC build.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 option(TILTH_WERROR "Treat compiler warnings as errors" OFF)
 option(TILTH_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -77,7 +83,19 @@ if(TILTH_FUZZ)
 endif()
 
 set(TILTH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+include(GNUInstallDirs)
 add_subdirectory(src)
+option(TILTH_PYTHON "Build the Python module (import tilth; pybind11)" ON)
+if(TILTH_PYTHON AND NOT TILTH_FUZZ)
+  # Debian's Python, the one python3-numpy, python3-pytest and python3-matplotlib are
+  # installed for (not another python3 earlier in PATH), unless the caller names one.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(src/python)
+endif()
+include(cmake/install.cmake)
 if(TILTH_FUZZ)
   add_subdirectory(tools/fuzz)
 endif()

@@ -7,7 +7,7 @@
 # -DTILTH_UNITY=OFF, e.g. to see a compile error in its own file.
 option(TILTH_UNITY "Unity builds for the libraries under src/" ON)
 set(CMAKE_UNITY_BUILD ${TILTH_UNITY})
-foreach(module core scene model mbd dem metrics photo couple render post report study app)
+foreach(module core scene model mbd dem metrics photo couple render post report study api app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST TILTH_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

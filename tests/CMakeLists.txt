@@ -9,8 +9,12 @@ endfunction()
 
 add_subdirectory(support)
 
-foreach(module core scene model mbd dem metrics photo couple render post report study app scenes)
+foreach(module core scene model mbd dem metrics photo couple render post report study api app scenes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST TILTH_SKIP_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
+# The Python module's tests (pytest), with the module built.
+if(TARGET tilth_python)
+  add_subdirectory(python)
+endif()

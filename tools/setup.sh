@@ -19,6 +19,10 @@ packages=(
   # The tests read tilth's ParaView files with ParaView itself (pvpython, headless under
   # Xvfb) and open its reports in headless Chromium.
   python3-paraview python3-numpy xvfb xauth chromium python3-pil fonts-dejavu-core
+  # The Python module (import tilth: pybind11, the headers of Debian's Python) and its
+  # tests (pytest; NumPy is above). tools/examples also wants python3-matplotlib:
+  # bash tools/setup.sh python3-matplotlib
+  pybind11-dev python3-dev python3-pytest
   # The fuzz smoke run: clang with libFuzzer and the sanitizers (tools/fuzz/run.sh).
   clang libclang-rt-14-dev
 )

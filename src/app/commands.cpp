@@ -16,22 +16,16 @@
 #include <fmt/format.h>
 
 #include "app/progress.h"
-#include "app/summary.h"
-#include "app/version.h"
 #include "core/byte_io.h"
 #include "couple/bed_source.h"
-#include "couple/checkpoint.h"
 #include "couple/log_columns.h"
-#include "couple/mixing_metric.h"
-#include "couple/mixing_views.h"
 #include "couple/simulation.h"
-#include "couple/throwing_metric.h"
 #include "dem/bed/bed.h"
 #include "dem/bonds/bond_timestep.h"
 #include "dem/step.h"
 #include "model/model.h"
-#include "report/run_report.h"
 #include "scene/spec.h"
+#include "tilth/tilth.h"
 
 namespace tilth::app {
 
@@ -420,242 +414,64 @@ class StopOnSignals {
   }, old_term_{};
 };
 
-// output.report: a report that cannot be written is said, not a failed run (the results
-// are all there).
-void write_report_of(const std::string& out) {
-  try {
-    report::write_run_report(out);
-  } catch (const std::exception& e) {
-    std::cerr << fmt::format("tilth: warning: report.html not written: {}\n", e.what());
-  }
-}
-
-// A run about to step: fresh (bed prepared or loaded) or resumed from a checkpoint.
-struct StartedRun {
-  fs::path out;
-  std::unique_ptr<couple::Simulation> sim;
-  couple::CheckpointInfo info;  // for the Checkpointer
-  double wall_before = 0.0;     // s of stepping in the runs this one continues
-};
-
-StartedRun start_fresh(const model::Model& m, Summary& summary, fs::path out) {
-  StartedRun r;
-  r.out = std::move(out);
-  r.info.version = kVersion;
-  r.info.fingerprint = couple::scene_fingerprint(m);
-  try {
-    std::unique_ptr<dem::State> bed;
-    if (m.bed) {
-      couple::BedReport report;
-      bool tty = isatty(STDERR_FILENO) != 0;
-      bed = couple::obtain_bed(*m.bed, false, report, [tty](const std::string& line) {
-        if (tty) fmt::print(stderr, "{}\n", line);
-      });
-      summary.set_bed(report);
-      r.info.has_bed_report = true;
-      r.info.bed = report;
-    }
-    r.sim = std::make_unique<couple::Simulation>(m, r.out.string(), std::move(bed));
-  } catch (const std::exception& e) {
-    // E.g. no OpenGL context for the frames, or a bed that cannot settle: say so there too.
-    summary.write("failed", e.what());
-    throw;
-  }
-  return r;
-}
-
-// --resume OUT: the latest checkpoint that reads back whole, refused when the scene (or
-// tilth) changed since, with what changed.
-StartedRun start_resumed(const RunOptions& opt, const model::Model& m, const couple::Checkpoint& ck,
-                         Summary& summary) {
-  StartedRun r;
-  r.out = opt.resume;
-  r.info = ck.info;
-  r.wall_before = ck.info.wall_s;
-  if (ck.info.has_bed_report) summary.set_bed(ck.info.bed);
-  summary.set_resumed(ck.path, ck.info.time);
-  summary.write("running");
-  ByteReader in(ck.payload, ck.path, "checkpoint");
-  in.seek(ck.state_at);
-  r.sim = std::make_unique<couple::Simulation>(m, r.out.string(), in);
-  if (!in.at_end()) in.fail("holds more state than this scene reads");
-  r.sim->add_wall_by_part(ck.info.wall_by_part);
-  std::cerr << fmt::format("tilth: resuming {} from {} (t = {:g} s, step {})\n", m.scene.name,
-                           ck.path, ck.info.time, ck.info.steps);
-  return r;
-}
-
-// Refuses a checkpoint made by another tilth or from a scene that differs (exit 2).
-void check_resumable(const RunOptions& opt, const model::Model& m, const couple::Checkpoint& ck) {
-  if (ck.info.version != kVersion)
-    throw InputError({ck.path}, fmt::format("this checkpoint was written by tilth {}, this is "
-                                            "tilth {}: a resume is bit for bit only with the "
-                                            "same build; run the scene again",
-                                            ck.info.version, kVersion));
-  const std::vector<std::string> changes =
-      couple::fingerprint_changes(ck.info.fingerprint, couple::scene_fingerprint(m));
-  if (changes.empty()) return;
-  std::string list;
-  for (std::size_t i = 0; i < changes.size() && i < 20; ++i) list += "\n  " + changes[i];
-  if (changes.size() > 20) list += fmt::format("\n  ... and {} more", changes.size() - 20);
-  throw InputError({opt.scene},
-                   fmt::format("the scene differs from the run in {} ({} change{}):{}\nresume "
-                               "with the scene and --set values it was started with (only "
-                               "--end and output.checkpoint_every may change), or start a new "
-                               "run",
-                               opt.resume, changes.size(), changes.size() == 1 ? "" : "s", list));
-}
-
-// The mixing index of the bed at the run's end (scene metrics.mixing_index): summary.json's
-// metrics, DIR/mixing_index_cells.csv and a top view per space (a failed picture is said,
-// the figures are kept).
-void write_mixing_index(const model::Model& m, const couple::Simulation& sim, const fs::path& out,
-                        post::Json& metrics) {
-  const couple::MixingResult r = couple::mixing_index_of(m, sim.bed(), sim.surface0());
-  couple::add_mixing_metrics(r, metrics);
-  couple::write_mixing_cells(r, (out / "mixing_index_cells.csv").string());
-  if (!m.scene.metrics.mixing_index->images) return;
-  try {
-    couple::write_mixing_views(r, sim.bed(), (out / "mixing_index").string());
-  } catch (const render::RenderError& e) {
-    std::cerr << "tilth: warning: the mixing index's top views were not drawn: " << e.what()
-              << "\n";
-  }
-}
-
-// SPEC M4's throwing width and uniformity (scene metrics.throwing): summary.json's metrics,
-// the bins and every landed piece as CSV, and the stretch from above (a failed picture is
-// said, the figures are kept).
-void write_throwing(const model::Model& m, const couple::Simulation& sim, const fs::path& out,
-                    post::Json& metrics) {
-  const couple::ThrowingResult r = couple::throwing_of(m, *sim.landing(), sim.bed());
-  couple::add_throwing_metrics(r, metrics);
-  couple::write_throwing_csv(m, r, out.string());
-  if (!m.scene.metrics.throwing->image) return;
-  try {
-    couple::write_throwing_view(m, r, (out / "throwing.png").string());
-  } catch (const std::exception& e) {
-    std::cerr << "tilth: warning: the throwing view was not drawn: " << e.what() << "\n";
-  }
+// The reason a signal gives for stopping, or "" to go on.
+std::string stop_reason() {
+  const int sig = g_stop_signal;
+  if (sig == 0) return "";
+  return fmt::format("stopped by {}", sig == SIGINT ? "SIGINT" : "SIGTERM");
 }
 
 }  // namespace
 
+// On the public API (include/tilth): the program is its first user.
 int run_command(const RunOptions& opt) {
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  model::Model m = load(opt);
-  fs::path out = opt.resume.empty()
-                     ? (opt.out.empty() ? fs::path("out") / m.scene.name : fs::path(opt.out))
-                     : fs::path(opt.resume);
-  if (!opt.resume.empty() && !opt.out.empty() && fs::path(opt.out) != out)
-    throw InputError({"--out " + opt.out, 0, 0},
-                     "--resume continues in its own folder; leave --out out");
-  std::optional<couple::Checkpoint> checkpoint;
-  if (!opt.resume.empty()) {
-    std::vector<std::string> skipped;
-    checkpoint = couple::read_latest_checkpoint(opt.resume, skipped);
-    for (const std::string& s : skipped)
-      std::cerr << fmt::format("tilth: warning: skipped a checkpoint that does not read back: {}\n",
-                               s);
-    check_resumable(opt, m, *checkpoint);
-    if (checkpoint->info.time + 0.5 * m.base_dt() >= m.scene.time.end) {
-      std::cerr << fmt::format(
-          "tilth: the run in {} is complete (t = {:g} s, time.end {:g} s): nothing to "
-          "resume; --end T continues it to T\n",
-          opt.resume, checkpoint->info.time, m.scene.time.end);
-      return kExitOk;
-    }
-  } else {
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec)
-      throw InputError({"--out " + out.string(), 0, 0},
-                       fmt::format("cannot create folder: {}", ec.message()));
-  }
-
-  Summary summary(m, (out / "summary.json").string());
-  StartedRun run;
-  if (checkpoint) {
-    run = start_resumed(opt, m, *checkpoint, summary);
-    checkpoint.reset();  // its payload is in the simulation now
-  } else {
-    summary.write("running");
-    couple::remove_checkpoints(out.string());
-    run = start_fresh(m, summary, out);
-  }
-  couple::Simulation& sim = *run.sim;
-  Progress progress(m.scene.time.end, isatty(STDERR_FILENO) != 0);
-  sim.on_row = [&](const std::vector<double>& row) { progress.update(row[0]); };
-  auto t0 = Clock::now();
-  const double wall_before = run.wall_before;
-  auto wall_now = [&] { return wall_before + seconds_since(t0); };
-  couple::Checkpointer checkpoints(m, out.string(), run.info);
-  sim.on_boundary = [&] { checkpoints.maybe_write(sim, wall_now()); };
+  Settings settings;
+  for (const scene::Override& o : opt.overrides) settings.emplace_back(o.key, o.value);
+  if (opt.end > 0) settings.emplace_back("time.end", fmt::format("{} s", opt.end));
+  const Scene scene(opt.scene, settings);
+  SimulationOptions so;
+  so.resume = opt.resume;
+  so.out =
+      opt.out.empty() && opt.resume.empty() ? (fs::path("out") / scene.name()).string() : opt.out;
+  Simulation sim = scene.simulation(so);
+  if (sim.already_complete()) return kExitOk;
+  Progress progress(scene.end_time(), isatty(STDERR_FILENO) != 0);
+  sim.set_progress([&progress](double t) { progress.update(t); });
   StopOnSignals stop_on_signals;
-  sim.stop_requested = [] { return g_stop_signal != 0; };
+  sim.set_stop_check(stop_reason);
   try {
-    sim.advance(m.scene.time.end);
-  } catch (const std::exception& e) {
+    sim.advance(scene.end_time());
+  } catch (const std::exception&) {
     progress.finish();
-    summary.set_run(sim, wall_now());
-    summary.write("failed", e.what());
-    // DESIGN: a numerical failure leaves a last snapshot for inspection (tilth render).
-    // (not when the disk is full: it would fail the same way)
-    if (!dynamic_cast<const OutputError*>(&e))
-      if (std::string snap = sim.write_snapshot("failure"); !snap.empty())
-        std::cerr << fmt::format("tilth: the bed at the failure is in {}\n", snap);
-    if (m.scene.output.report) write_report_of(out.string());
-    std::cerr << fmt::format("tilth: outputs so far are in {}/\n", out.string());
     throw;
   }
   progress.finish();
-  // The end state, checkpointed (a stop, or a run to go on with --end) when it can be.
-  bool final_written = false;
-  std::optional<std::uint64_t> hash;  // none: the run ended inside a coupling interval
-  if (sim.at_boundary()) {
-    if (sim.interrupted() ? m.scene.output.checkpoint_every != 0.0
-                          : checkpoints.final_due(sim, wall_now())) {
-      checkpoints.write(sim, wall_now());
-      final_written = true;
-      hash = checkpoints.last_hash();
-    } else {
-      hash = couple::state_hash(sim);
-    }
-  }
-  summary.set_checkpoint(checkpoints.last_path(), hash, checkpoints.written(),
-                         checkpoints.write_seconds());
-  summary.set_run(sim, wall_now());
+  const std::vector<std::string> warnings = sim.finish();
   if (sim.interrupted()) {
     // Everything so far is kept: log rows, frames, series; the summary says where it stopped.
     const int sig = g_stop_signal;
-    const char* name = sig == SIGINT ? "SIGINT" : "SIGTERM";
-    summary.write("interrupted", fmt::format("stopped by {} at t = {:g} s of {:g} s", name,
-                                             sim.time(), m.scene.time.end));
-    if (m.scene.output.report) write_report_of(out.string());
-    std::cerr << fmt::format("tilth: stopped by {} at t = {:g} s; outputs so far are in {}/\n",
-                             name, sim.time(), out.string());
-    if (final_written)
+    std::cerr << fmt::format("tilth: {} at t = {:g} s; outputs so far are in {}/\n", stop_reason(),
+                             sim.time(), sim.out());
+    if (!sim.last_checkpoint().empty())
       std::cerr << fmt::format("tilth: continue with: tilth run {} --resume {}\n", opt.scene,
-                               out.string());
+                               sim.out());
     return 128 + sig;
   }
-  if (m.scene.metrics.mixing_index || m.scene.metrics.throwing) {
-    post::Json metrics = post::Json::object();
-    if (m.scene.metrics.mixing_index) write_mixing_index(m, sim, out, metrics);
-    if (m.scene.metrics.throwing && sim.landing()) write_throwing(m, sim, out, metrics);
-    summary.set_metrics(metrics);
-  }
-  summary.write("complete");
-  if (m.scene.output.report) write_report_of(out.string());
-  for (const std::string& w : summary.warnings()) std::cerr << "tilth: warning: " << w << "\n";
+  for (const std::string& w : warnings) std::cerr << "tilth: warning: " << w << "\n";
   std::string frames =
       sim.frames_written() ? fmt::format(", frames/ with {} images", sim.frames_written()) : "";
   if (sim.paraview_written())
     frames += fmt::format(", paraview/ with {} entries", sim.paraview_written());
-  if (m.scene.output.report) frames += ", report.html";
+  // A report of this run (written after summary.json), not one an earlier run left there.
+  const fs::path report = fs::path(sim.out()) / "report.html",
+                 json = fs::path(sim.out()) / "summary.json";
+  std::error_code ec;
+  if (fs::exists(report, ec) && fs::last_write_time(report, ec) >= fs::last_write_time(json, ec))
+    frames += ", report.html";
   fmt::print(
       "tilth {}: {} simulated {:g} s in {} steps; outputs in {}/ (log.csv, summary.json{})\n",
-      kVersion, m.scene.name, sim.time(), sim.steps(), out.string(), frames);
+      version(), scene.name(), sim.time(), sim.steps(), sim.out(), frames);
   return kExitOk;
 }
 

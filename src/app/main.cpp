@@ -11,7 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
-#include "app/version.h"
+#include "api/version.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     // execv only returns on failure: carry on with the default policy.
   }
   CLI::App cli{"tilth: agricultural implements in soil, straw and additives (Bullet + DEM)"};
-  cli.set_version_flag("--version", std::string("tilth ") + app::kVersion);
+  cli.set_version_flag("--version", std::string("tilth ") + api::kVersion);
   cli.require_subcommand(1);
 
   // Option checks that say in words what is allowed (CLI11's range check prints DBL_MAX).

@@ -358,6 +358,11 @@ void Simulation::dem_step(dem::MeshWalls* meshes) {
   }
 }
 
+void Simulation::add_stream(const dem::StreamSpec& spec) {
+  if (!sources_) sources_ = std::make_unique<Sources>(model_);
+  sources_->add_stream(spec);
+}
+
 void Simulation::step() {
   if (!bed_) {
     Timed t(wall_.machine);

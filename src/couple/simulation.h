@@ -103,6 +103,9 @@ class Simulation {
   // Saves the bed as DIR/snapshots/NAME.tbed (readable by tilth render); "" when no bed or
   // no output folder. Used for the scene's snapshots and for a last look after a failure.
   std::string write_snapshot(const std::string& name) const;
+  // Between steps (the public API): a stream of new particles fixed in the world, made
+  // from the next step on; needs a bed. Not in checkpoints: the caller stops writing them.
+  void add_stream(const dem::StreamSpec& spec);
   // Called after every logged row with the row's values (tests, progress display).
   std::function<void(const std::vector<double>&)> on_row;
 

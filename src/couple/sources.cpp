@@ -18,6 +18,10 @@ Sources::Sources(const model::Model& model) : model_(model) {
   for (const model::NozzleModel& n : model.nozzles) nozzles_.emplace_back(*model.bed->dem, n.spray);
 }
 
+void Sources::add_stream(const dem::StreamSpec& spec) {
+  streams_.emplace_back(*model_.bed->dem, spec);
+}
+
 void Sources::emit(dem::State& bed, const mbd::Multibody* machine, double dt,
                    const LinkWalls* walls) {
   std::size_t made = 0;
@@ -79,7 +83,7 @@ void Sources::carry_stream(std::size_t k, const mbd::Multibody& machine, double 
     c.placed = true;
     // A factory outside the domain would make particles that leave as they are made.
     const dem::Box& d = model_.bed->dem->domain();
-    if ((lo.array() < d.lo.array()).any() || (hi.array() > d.hi.array()).any()) {
+    if (!d.contains(dem::Box{lo, hi})) {
       const scene::SourceSpec& src = model_.bed->spec.sources[k];
       throw InputError(
           src.where, fmt::format("stream '{}' moves with link '{}' and starts at [{:.4g}, "
@@ -154,7 +158,7 @@ void Sources::sample(std::vector<double>& row) const {
     row.push_back(static_cast<double>(t.made));
     row.push_back(t.mass);
   };
-  for (const dem::Stream& s : streams_) add(s.tally());
+  for (std::size_t k = 0; k < model_.bed->streams.size(); ++k) add(streams_[k].tally());
   for (const dem::Nozzle& n : nozzles_) add(n.tally());
 }
 

@@ -23,6 +23,9 @@ class Sources {
  public:
   explicit Sources(const model::Model& model);
   bool empty() const { return streams_.empty() && nozzles_.empty(); }
+  // A stream added during the run (the public API's add_source): made like the scene's,
+  // fixed in the world, not in log.csv (its columns are fixed at the start).
+  void add_stream(const dem::StreamSpec& spec);
   // Makes what is owed before the next DEM step of dt; `machine` may be null (no nozzles).
   // With `walls` (the coupled links), a nozzle whose orifice a part passes over stops the
   // run (InputError at the nozzle): droplets would start inside the part.

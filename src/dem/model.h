@@ -65,6 +65,10 @@ struct Box {
     return px >= lo.x() && px <= hi.x() && py >= lo.y() && py <= hi.y() && pz >= lo.z() &&
            pz <= hi.z();
   }
+  // The whole of `inner` (its faces may touch this box's).
+  bool contains(const Box& inner) const {
+    return (inner.lo.array() >= lo.array()).all() && (inner.hi.array() <= hi.array()).all();
+  }
 };
 
 // Which rolling-resistance law the run composes into its contact kernel.

@@ -311,6 +311,11 @@ Multibody::Multibody(const model::Model& model, double lift)
   I.omega.resize(n_links + 1);
   I.vel.resize(n_links + 1);
   drive_effort_.assign(model.drives.size(), 0.0);
+  drive_since_.assign(model.drives.size(), 0.0);
+  for (const model::Drive& drive : model.drives) {
+    drive_speed_.push_back(drive.speed);
+    drive_angle0_.push_back(model.q0[drive.joint]);
+  }
 }
 
 Multibody::~Multibody() {
@@ -343,10 +348,10 @@ void Multibody::step() {
   // their phases drift apart under unequal loads. Bullet's servo asks for the speed plus
   // (target - angle) / dt, so the target is the angle due at the step's start.
   for (std::size_t i = 0; i < I.drive_motors.size(); ++i) {
-    const model::Drive& d = model_.drives[i];
-    if (d.shaft < 0) continue;
-    I.drive_motors[i]->setPositionTarget(model_.q0[d.joint] + d.speed * time_, 1.0);
-    I.drive_motors[i]->setVelocityTarget(d.speed, 1.0);
+    if (model_.drives[i].shaft < 0) continue;
+    I.drive_motors[i]->setPositionTarget(
+        drive_angle0_[i] + drive_speed_[i] * (time_ - drive_since_[i]), 1.0);
+    I.drive_motors[i]->setVelocityTarget(drive_speed_[i], 1.0);
   }
   // maxSubSteps = 0: one step of exactly dt.
   I.world->stepSimulation(dt, 0, dt);
@@ -430,6 +435,14 @@ void Multibody::read_state(ByteReader& in) {
   }
   mb.forwardKinematics(I.scratch_q, I.scratch_v);
   mb.updateCollisionObjectWorldTransforms(I.scratch_q, I.scratch_v);
+}
+
+void Multibody::set_drive_speed(int drive, double speed) {
+  const auto i = static_cast<std::size_t>(drive);
+  drive_angle0_[i] += drive_speed_[i] * (time_ - drive_since_[i]);
+  drive_since_[i] = time_;
+  drive_speed_[i] = speed;
+  impl_->drive_motors[i]->setVelocityTarget(speed, 1.0);
 }
 
 double Multibody::joint_position(int joint) const {

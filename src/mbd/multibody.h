@@ -40,6 +40,11 @@ class Multibody {
   double joint_velocity(int joint) const;
   // Effort the drive's motor applied over the last step (N*m or N), indexed like model.drives.
   double drive_effort(int drive) const { return drive_effort_[drive]; }
+  // A drive's speed from now on (rad/s or m/s; the scene's until changed). A drive on a
+  // shaft keeps its phase: its target angle goes on from where it is due now. Not part of
+  // write_state: a change made here is the caller's to record (the public API writes no
+  // checkpoint after one).
+  void set_drive_speed(int drive, double speed);
   // Force the tractor applied to the machine over the last step: along travel, and vertical
   // (+z up; in float mode minus the down-force).
   double hitch_draft() const { return hitch_draft_; }
@@ -70,6 +75,9 @@ class Multibody {
   double time_ = 0.0;
   long steps_ = 0;
   std::vector<double> drive_effort_;
+  // Each drive's speed, and its held angle (shafts) at drive_since_: target = angle0 +
+  // speed (t - since).
+  std::vector<double> drive_speed_, drive_angle0_, drive_since_;
   double hitch_draft_ = 0.0;
   double hitch_vertical_ = 0.0;
 };

@@ -294,8 +294,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   dem::Box bin{b.bin_lo, Vec3(b.bin_hi.x(), b.bin_hi.y(), ms.domain.hi.z())};
   // A fixed stream must make its particles inside the domain (carried ones: couple/sources).
   for (const scene::SourceSpec& src : b.sources)
-    if (src.link.empty() && ((src.region[0].array() < ms.domain.lo.array()).any() ||
-                             (src.region[1].array() > ms.domain.hi.array()).any()))
+    if (src.link.empty() && !ms.domain.contains(dem::Box{src.region[0], src.region[1]}))
       throw InputError(src.where,
                        fmt::format("stream '{}': its region is not inside the bed's domain "
                                    "[{:g}, {:g}, {:g}] .. [{:g}, {:g}, {:g}] m (the bin, 1 m "

@@ -38,7 +38,7 @@ namespace tilth::study {
 
 namespace {
 
-// summary.json values a response may name besides the signals (app/summary.cpp).
+// summary.json values a response may name besides the signals (api/summary.cpp).
 const std::set<std::string> kSummaryValues = {"time.dem_dt_s",
                                               "time.rayleigh_time_s",
                                               "time.stable_dt_s",

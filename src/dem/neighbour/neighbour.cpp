@@ -24,7 +24,12 @@ void permute(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::ve
   const auto m = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static) if (m >= 4096)
   for (std::ptrdiff_t k = 0; k < m; ++k) dst[k] = src[ord[k]];
-  a.swap(tmp);
+  // Copied back, not swapped: each array keeps its own memory across rebuilds, so that a
+  // view of it (the public API's Bed spans, NumPy views in Python) stays that array.
+  // Measured: +0.9 % wall time on scenes/tine_draft.yaml (docs/decisions.md).
+  T* __restrict back = a.data();
+#pragma omp parallel for schedule(static) if (m >= 4096)
+  for (std::ptrdiff_t k = 0; k < m; ++k) back[k] = dst[k];
 }
 
 // Saves open contacts (non-zero history) as (index_a, index_b, s) by the particle indices

@@ -12,7 +12,7 @@
 #include "model/model.h"
 #include "post/json.h"
 
-namespace tilth::app {
+namespace tilth::api {
 
 class Summary {
  public:
@@ -27,8 +27,13 @@ class Summary {
   void set_resumed(const std::string& path, double time);
   // The published metrics the scene computes (summary.json `metrics`), set at the run's end.
   void set_metrics(post::Json metrics) { json_["metrics"] = std::move(metrics); }
-  // Rewrites the file atomically with `status` ("running", "complete", "failed").
+  // Rewrites the file atomically with `status` ("running", "complete", "failed"); with an
+  // empty path only the status changes (a simulation without an output folder).
   void write(const std::string& status, const std::string& message = "");
+  // A change made from the public API during the run (drive speed, a source), said in
+  // summary.json's warnings.
+  void add_change(const std::string& w) { changes_.push_back(w); }
+  std::string text() const { return json_.dump(); }
   // What the run should be read with (summary.json `warnings`), also for stderr.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -39,9 +44,10 @@ class Summary {
   void set_steadiness(const couple::Simulation& sim);
 
   std::vector<std::string> warnings_;
+  std::vector<std::string> changes_;  // add_change, kept in warnings_ by every set_run
   std::vector<std::string> not_steady_;
   post::Json json_;
   const model::Model& model_;
 };
 
-}  // namespace tilth::app
+}  // namespace tilth::api

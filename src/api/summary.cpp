@@ -1,4 +1,4 @@
-#include "app/summary.h"
+#include "api/summary.h"
 
 #include <omp.h>
 
@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-#include "app/version.h"
+#include "api/version.h"
 #include "dem/mesh/mesh_walls.h"
 #include "post/steady.h"
 
-namespace tilth::app {
+namespace tilth::api {
 
 namespace {
 
@@ -101,6 +101,7 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
   json_["run"]["threads"] = omp_get_max_threads();
   set_steadiness(sim);
   warnings_ = model_.scene.warnings;
+  warnings_.insert(warnings_.end(), changes_.begin(), changes_.end());
   if (const couple::WallClearance* wc = sim.wall_clearance()) {
     post::Json walls = post::Json::array();
     for (const couple::WallClearance::Record& r : wc->records()) {
@@ -243,7 +244,7 @@ void Summary::set_resumed(const std::string& path, double time) {
 void Summary::write(const std::string& status, const std::string& message) {
   json_["status"] = status;
   if (!message.empty()) json_["message"] = message;
-  post::write_atomically(path_, json_.dump());
+  if (!path_.empty()) post::write_atomically(path_, json_.dump());
 }
 
-}  // namespace tilth::app
+}  // namespace tilth::api

@@ -1,0 +1,223 @@
+// The public C++ API (include/tilth) as an outside program sees it: this file includes
+// tilth/tilth.h only and links libtilth.so.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "tilth/tilth.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = TILTH_SOURCE_DIR;
+
+// A fresh folder under the system's temporary one, removed at the end.
+struct Folder {
+  fs::path path;
+  Folder() {
+    std::random_device rd;
+    path = fs::temp_directory_path() / ("tilth_api_" + std::to_string(rd()));
+    fs::create_directories(path);
+  }
+  ~Folder() { fs::remove_all(path); }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name) << text;
+    return (path / name).string();
+  }
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A box of M1 soil spheres, not settled (they are still falling when the run starts).
+const char* kLooseBed = R"(tilth: 1
+name: loose_bed
+time: {end: 0.2 s}
+bed:
+  dt: 2.5e-4 s
+  materials:
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44}
+    soil-steel: {restitution: 0.25, friction: 0.81}
+  bin: {size: [0.2 m, 0.2 m, 0.3 m], material: steel}
+  fill: {material: soil, radius: 10 mm, height: 0.1 m, settle: {max_time: 0.01 s}}
+output: {log_every: 10 ms}
+)";
+
+TEST(PublicApi, SceneLoadsWithSettingsAsTheProgramsSet) {
+  tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml",
+                     {{"crank_speed", "150 rpm"}, {"time.end", "0.2 s"}});
+  EXPECT_EQ(scene.name(), "m1_fourbar");
+  EXPECT_DOUBLE_EQ(scene.end_time(), 0.2);
+  bool found = false;
+  for (const tilth::Parameter& p : scene.parameters())
+    if (p.name == "crank_speed") {
+      found = true;
+      EXPECT_EQ(p.value, "150 rpm");
+      EXPECT_TRUE(p.overridden);
+    }
+  EXPECT_TRUE(found);
+  EXPECT_TRUE(scene.has_machine());
+  EXPECT_FALSE(scene.has_bed());
+  ASSERT_EQ(scene.drives().size(), 1u);
+  EXPECT_EQ(scene.drives()[0], "crank");
+}
+
+TEST(PublicApi, BadInputIsAnInputErrorWithFileLineAndColumn) {
+  Folder dir;
+  const std::string path = dir.write("bad.yaml", "tilth: 1\nname: bad\ntime: {end: -1 s}\n");
+  try {
+    tilth::Scene scene(path);
+    FAIL() << "a negative end time was accepted";
+  } catch (const tilth::InputError& e) {
+    EXPECT_EQ(e.where().file, path);
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_GT(e.where().column, 0);
+    EXPECT_NE(std::string(e.what()).find(path + ":3:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(tilth::Scene(kSource + "/scenes/m1_fourbar.yaml", {{"no_such_param", "1"}}),
+               tilth::InputError);
+}
+
+TEST(PublicApi, MachineJointsTorquesAndHitchBetweenSteps) {
+  tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml", {{"time.end", "0.3 s"}});
+  tilth::Simulation sim = scene.simulation();
+  sim.advance(0.1);
+  EXPECT_NEAR(sim.time(), 0.1, 1e-9);
+  const tilth::JointReading crank = sim.machine().joint("crank");
+  EXPECT_TRUE(crank.driven);
+  // Held at 180 r/min by its drive.
+  EXPECT_NEAR(crank.velocity, 180.0 * 2.0 * std::numbers::pi / 60.0, 1e-3 * 18.85);
+  EXPECT_NE(crank.torque, 0.0);
+  EXPECT_NEAR(sim.machine().hitch_position(), 0.83 * 0.1, 1e-3);
+  EXPECT_THROW(sim.machine().joint("no_such_joint"), tilth::InputError);
+  EXPECT_THROW(sim.bed(), tilth::InputError);
+}
+
+TEST(PublicApi, DriveSpeedChangedBetweenStepsIsObeyed) {
+  tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml", {{"time.end", "0.4 s"}});
+  tilth::Simulation sim = scene.simulation();
+  sim.advance(0.1);
+  const double slower = 100.0 * 2.0 * std::numbers::pi / 60.0;  // 100 r/min
+  sim.set_drive_speed("crank", slower);
+  const double angle0 = sim.machine().joint("crank").position;
+  sim.advance(0.3);
+  const tilth::JointReading crank = sim.machine().joint("crank");
+  EXPECT_NEAR(crank.velocity, slower, 1e-3 * slower);
+  EXPECT_NEAR(crank.position - angle0, slower * 0.2, 0.01);
+  EXPECT_THROW(sim.set_drive_speed("no_such_drive", 1.0), tilth::InputError);
+  EXPECT_NE(sim.summary().find("drive 'crank' set to"), std::string::npos);
+}
+
+TEST(PublicApi, BedArraysAreViewsThatSeeTheParticlesMove) {
+  Folder dir;
+  tilth::Scene scene(dir.write("loose.yaml", kLooseBed));
+  tilth::Simulation sim = scene.simulation();
+  const tilth::Bed bed = sim.bed();
+  ASSERT_GT(bed.size(), 100u);
+  const std::span<const double> z = bed.z();
+  const double* data = z.data();
+  double sum0 = 0.0;
+  for (double v : z) sum0 += v;
+  sim.advance(0.05);
+  // The same memory, new values: no copy was taken.
+  ASSERT_EQ(sim.bed().z().data(), data);
+  double sum1 = 0.0;
+  for (double v : sim.bed().z()) sum1 += v;
+  EXPECT_LT(sum1, sum0);  // falling
+  EXPECT_EQ(bed.radius().size(), bed.size());
+  EXPECT_EQ(bed.id().size(), bed.size());
+  EXPECT_TRUE(bed.liquid().empty());
+  EXPECT_EQ(scene.materials()[bed.material()[0]], "soil");
+  for (int c : bed.bond_counts()) EXPECT_EQ(c, 0);
+}
+
+TEST(PublicApi, AddedSourceMakesParticlesAndBadOnesAreRefused) {
+  Folder dir;
+  tilth::Scene scene(dir.write("loose.yaml", kLooseBed));
+  tilth::Simulation sim = scene.simulation();
+  const std::size_t n0 = sim.bed().size();
+  tilth::ParticleSource src;
+  src.material = "soil";
+  src.radius = 0.005;
+  src.lo = {0.02, 0.02, 0.22};
+  src.hi = {0.18, 0.18, 0.28};
+  src.rate = 2000.0;
+  sim.add_source(src);
+  sim.advance(0.05);
+  // 2000 per s for 0.05 s: 100 due (fewer only if the box had no room).
+  EXPECT_GE(sim.bed().size(), n0 + 90);
+  EXPECT_LE(sim.bed().size(), n0 + 101);
+  tilth::ParticleSource bad = src;
+  bad.material = "clay";
+  EXPECT_THROW(sim.add_source(bad), tilth::InputError);
+  bad = src;
+  bad.hi = {0.18, 0.18, 5.0};  // above the domain (1 m over the bin)
+  EXPECT_THROW(sim.add_source(bad), tilth::InputError);
+  bad = src;
+  bad.mass_rate = 1.0;  // and rate: two rates
+  EXPECT_THROW(sim.add_source(bad), tilth::InputError);
+}
+
+TEST(PublicApi, OutputsAreThoseOfTilthRun) {
+  Folder dir;
+  tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml",
+                     {{"time.end", "0.1 s"}, {"output.frames.every", "10 s"}});
+  const fs::path out = dir.path / "run";
+  tilth::Simulation sim = scene.simulation({out.string(), ""});
+  EXPECT_NE(read(out / "summary.json").find("\"running\""), std::string::npos);
+  sim.advance(scene.end_time());
+  sim.finish();
+  const std::string summary = read(out / "summary.json");
+  EXPECT_NE(summary.find("\"complete\""), std::string::npos);
+  EXPECT_NE(summary.find("crank.torque"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "log.csv"));
+  EXPECT_THROW(sim.finish(), tilth::InputError);
+}
+
+TEST(PublicApi, AChangeFromTheApiStopsCheckpoints) {
+  Folder dir;
+  tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml", {{"time.end", "0.2 s"},
+                                                           {"output.frames.every", "10 s"},
+                                                           {"output.checkpoint_every", "0.05 s"}});
+  const fs::path out = dir.path / "run";
+  tilth::Simulation sim = scene.simulation({out.string(), ""});
+  sim.advance(0.1);
+  EXPECT_FALSE(sim.last_checkpoint().empty());
+  sim.set_drive_speed("crank", 10.0);
+  EXPECT_TRUE(sim.last_checkpoint().empty());
+  sim.advance(0.2);
+  sim.finish();
+  EXPECT_TRUE(sim.last_checkpoint().empty());
+  if (fs::exists(out / "checkpoints"))
+    for (const auto& entry : fs::directory_iterator(out / "checkpoints"))
+      ADD_FAILURE() << "left behind: " << entry.path();
+  EXPECT_NE(read(out / "summary.json").find("checkpoints stopped"), std::string::npos);
+}
+
+TEST(PublicApi, TheSimulationOutlivesItsScene) {
+  std::optional<tilth::Simulation> sim;
+  {
+    tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml", {{"time.end", "0.1 s"}});
+    sim.emplace(scene.simulation());
+  }
+  sim->advance(0.05);
+  EXPECT_NEAR(sim->time(), 0.05, 1e-9);
+  EXPECT_STREQ(tilth::version(), TILTH_VERSION);
+}
+
+}  // namespace
