@@ -289,7 +289,11 @@ void rebuild_neighbours(const Model& model, State& s) {
     lo = hi = Vec3::Zero();
     rmin = rmax = 1.0;
   }
-  if (!(nl.skin > 0.0)) nl.skin = model.spec().skin > 0.0 ? model.spec().skin : 0.25 * rmin;
+  // The automatic skin waits for the first particles: a bed that starts empty (made by its
+  // sources, SPEC M4) once got 0.25 of the placeholder 1 m radius, a 250 mm skin, and
+  // hundreds of pairs per sphere in the list (the M4 pair pass 80 % of the run).
+  if (!(nl.skin > 0.0) && (model.spec().skin > 0.0 || n > 0))
+    nl.skin = model.spec().skin > 0.0 ? model.spec().skin : 0.25 * rmin;
   const double skin = nl.skin;
   double cell = 2.0 * rmax + skin;
   // Keep the grid at most a few cells per particle (a stray particle far away would

@@ -95,5 +95,23 @@ TEST(DemNeighbourList, SameListForOneAndTwoThreads) {
   EXPECT_TRUE(one.nl.nbr == two.nl.nbr);
 }
 
+// The automatic skin (a quarter of the smallest radius) is chosen at the first build that
+// has particles: a bed that starts empty and is filled by its sources gets the skin of what
+// they make, not one from the empty build's placeholder radius.
+TEST(DemNeighbourList, AutomaticSkinComesFromTheFirstParticlesNotAnEmptyBed) {
+  ModelSpec spec = test::one_material(1.0e6, 0.38, 2300, 0.37, 0.44, 0.12, 1e-5);
+  spec.domain = {Vec3::Constant(-1), Vec3::Constant(1)};
+  spec.skin = 0.0;  // automatic
+  const Model m(spec);
+  State s;
+  rebuild_neighbours(m, s);  // empty
+  EXPECT_EQ(s.nl.skin, 0.0);
+  s.add_sphere(Vec3(0.0, 0.0, 0.0), 0.0035, 1350, 0);
+  s.add_sphere(Vec3(0.02, 0.0, 0.0), 0.0035, 1350, 0);  // 13 mm apart: not neighbours
+  rebuild_neighbours(m, s);
+  EXPECT_DOUBLE_EQ(s.nl.skin, 0.25 * 0.0035);
+  EXPECT_EQ(s.nl.pairs, 0u);
+}
+
 }  // namespace
 }  // namespace tilth::dem
