@@ -54,7 +54,11 @@ bed:
     # 600 kg/m^3 does (2.91 g): 600 x 4.849e-6 / (12 x 1.796e-7) = 1350 kg/m^3.
     stalk: {density: 1350 kg/m^3, shear_modulus: $stalk_modulus, poisson: 0.35}
     steel: {density: 7850 kg/m^3, shear_modulus: 79.4e9 Pa, poisson: 0.30}    # SPEC M4 (45#)
-    soil: {density: 1800 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.25}      # SPEC M4
+    # SPEC M4's soil (1 MPa, a DEM soil particle's reduced modulus) as the plate's wall let
+    # a stalk landing at 2.7 m/s sink half its radius into it and stopped the run (t = 1.27
+    # s); the plate gets the stalk's modulus (the landing's restitution and friction stay
+    # SPEC's pair's): its stiffness only sets how deep and how long a landing contact is.
+    soil: {density: 1800 kg/m^3, shear_modulus: $stalk_modulus, poisson: 0.25}
     # Assumed, and stiffened: the blades get the stalk's own (reduced) modulus. With a casing
     # about the wheel, blades of a hard rubber's 2 MPa and of 10 MPa let stalk sheared at its
     # lip 0.9 of a sphere's radius deep and the run refused; the casing is gone since, and

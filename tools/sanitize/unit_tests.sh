@@ -7,7 +7,8 @@
 # index and the photo index on its images) and the bad-input cases (the sanitized program
 # on each malformed input); checkpoints' state reader is fuzz_checkpoint's. Left out, to
 # keep the test command well under 30 minutes (the Release ctest runs them): the
-# coupled-scene, rendering, report, study-runner and resume programs, and, among the tests
+# coupled-scene, rendering, report, study-runner and resume programs, the library's install
+# and Python tests (the shared library is not built here), and, among the tests
 # built, those in `heavy` (over 2 s each in Release).
 # Any sanitizer report fails its test (leaks inside OSMesa are suppressed: lsan.supp says
 # why). Prints the ctest summary; exits non-zero when a test fails.
@@ -21,7 +22,7 @@ targets=(core_units_test core_byte_io_test post_test study_test dem_test dem_mes
 cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}" > /dev/null
 # Programs not in `targets` show as NAME_NOT_BUILT; the tests that are not GoogleTest
 # programs (scene checks, the browser report, meshgen's files, the resume program) by name.
-heavy='_NOT_BUILT$|^scene_check\.|^report\.in_browser$|^meshgen_committed_files_match$|^app_resume_test$'
+heavy='_NOT_BUILT$|^api\.|^python\.|^scene_check\.|^report\.in_browser$|^meshgen_committed_files_match$|^app_resume_test$'
 heavy+='|^(M1Unit|DemRepose)\.|^Factory\.(CrankAngle|ClumpStream)|^Strew\.BondedStubble'
 heavy+='|^(Liquid|ClumpMotion)\.ResultsDoNotDependOnTheThreadCount|^StudyRunner\.|^DemBed\.SettledM1Soil'
 cd build-fuzz
