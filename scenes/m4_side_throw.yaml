@@ -8,16 +8,19 @@
 #   tilth run scenes/m4_side_throw.yaml
 # The study: tilth study scenes/studies/m4_wheel_speed.yaml (and m4_blades.yaml).
 #
-# Not yet within the hour a default run should take here: a run is over two hours on the
-# 2-core VM (docs/models/m4_side_throw.md, "Cost"). What it gives up so far, none of it
-# measured against the metric yet (no run has reached the end):
+# Cost: run C (docs/models/m4_side_throw.md, "Cost") reached 2.99 s in 19 min on the 2-core
+# VM (2 threads), so the 3.9 s would be about half an hour, within the hour a default run
+# may take; but the conveyor's outflow is still a third of the feed, the hold-up grows and
+# no run has reached the end yet. What the scene gives up, none of it measured against the
+# metric yet:
 #   - the stalk's shear modulus is SPEC's / 10 (69 MPa; the step 3.2x longer); SPEC / 100
-#     stopped at once with stalk 0.9 of a radius into the screw's 13 m/s flight tips;
+#     stopped at once with stalk 0.9 of a radius into the screw's 13 m/s flight tips; the
+#     plate's soil gets the same modulus (SPEC's 1 MPa let landing stalk sink too deep);
 #   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove);
 #     `--set metrics.throwing.remove=false` keeps it there, the check of that choice;
 #   - only the travel the metrics need: 3.9 s (8.6 m of the plate's 20 m), the 5 m stretch
-#     from 4.0 m on, where the throw is assumed steady (the runs so far say the conveyor
-#     fills for longer than that: to be measured).
+#     from 4.0 m on, where the throw is assumed steady (to be measured: the conveyor has
+#     not reached a steady outflow by 3 s).
 tilth: 1
 name: m4_side_throw
 

@@ -28,9 +28,9 @@
   </link>
   <link name="screw">
     <inertial>
-      <origin xyz="0 0.0774121190298 0" rpy="0 0 0"/>
-      <mass value="144.333389754"/>
-      <inertia ixx="61.4247472178" ixy="0" ixz="-0.00439337952469" iyy="0.524916830875" iyz="0" izz="61.4234011359"/>
+      <origin xyz="0 -8.78777821288e-05 0" rpy="0 0 0"/>
+      <mass value="134.412472117"/>
+      <inertia ixx="49.6417129455" ixy="0" ixz="-0.00439338033568" iyy="0.488836143684" iyz="0" izz="49.6403668633"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -6,9 +6,10 @@
 tilth_study: 1
 name: m4_blades
 scene: ../m4_side_throw.yaml
+# The seed varies slowest: a study stopped early (it resumes) has every level once first.
 vary:
-  blades: [2, 3, 4]
   seed: [1, 2, 3]
+  blades: [2, 3, 4]
 reference: {blades: 4, seed: 1}
 responses:
   width: metrics.throwing_width_m

@@ -6,9 +6,10 @@
 tilth_study: 1
 name: m4_wheel_speed
 scene: ../m4_side_throw.yaml
+# The seed varies slowest: a study stopped early (it resumes) has every level once first.
 vary:
-  wheel_speed: [300 rpm, 400 rpm, 500 rpm]
   seed: [1, 2, 3]
+  wheel_speed: [300 rpm, 400 rpm, 500 rpm]
 reference: {wheel_speed: 400 rpm, seed: 1}
 responses:
   width: metrics.throwing_width_m

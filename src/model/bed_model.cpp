@@ -279,6 +279,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   // Why over s: the particles' weights stay as they are (docs/decisions.md).
   ms.gravity = gravity / b.density_scale;
   ms.max_overlap_fraction = b.max_overlap;
+  ms.skin = b.skin;
   ms.rolling = b.rolling == "none"   ? dem::RollingModel::kNone
                : b.rolling == "edem" ? dem::RollingModel::kEdem
                                      : dem::RollingModel::kConstantTorque;

@@ -196,6 +196,9 @@ struct BedSpec {
   // at tool speeds overlap physically by 0.2 (Hertz, M1 soil at 5 m/s); a blow-up goes far
   // past 0.5 within steps.
   double max_overlap = 0.5;
+  // m, the neighbour lists' Verlet skin; 0: a quarter of the smallest radius. Only cost:
+  // a list is exact for any skin (rebuilt when a particle moved half of it).
+  double skin = 0.0;
   // Every particle material's density times this, gravity on the bed over it (quasi-static
   // studies, docs/bonds.md): the particles' weights stay, their inertia grows s times.
   double density_scale = 1.0;

@@ -24,20 +24,22 @@ struct M4Layout {
   double wall_t = 4.0;           // assumed: 4 mm steel trough
   double back_wall_top = 400.0;  // assumed: the trough's rear wall and cover, above the axis
   double housing_front = 420.0;  // assumed: the rotor housing's front wall, ahead of the axis
-  // Assumed: the outlet, the trough's bottom open full width, reaching one stalk length and
-  // more past the flights' end, so that no stalk is pinned between them and the end wall.
+  // Assumed: the outlet, the trough's bottom open full width, all of it past the flights'
+  // end (over two stalk lengths, so that no stalk is pinned between them and the end
+  // wall). With the flights 155 mm into it they flung the stalk over the outlet up to the
+  // cover, and a stalk jammed at their end went to 77 m/s (run C, t = 2.99 s).
   double outlet_len = 350.0;
-  double screw_into_outlet = 155.0;  // the flights end half a pitch over the outlet
-  double axis_height = 650.0;        // assumed: conveyor axis above the ground
-  double disc_d = 280.0;             // SPEC M4
-  double disc_t = 8.0;               // assumed
-  double disc_height = 250.0;        // SPEC M4: the disc above the ground
-  double blade_r_in = 30.0;          // assumed: the blade from the hub ...
-  double blade_h = 80.0;             // assumed: ... 80 mm tall ...
-  double blade_t = 10.0;             // assumed: ... 10 mm thick rubber
-  double funnel_half_x = 100.0;      // the funnel under the outlet narrows to +/- this in x ...
-  double funnel_gap = 30.0;          // ... and ends this far above the blades
-  double rubber_density = 1200.0;    // kg/m^3, assumed
+  double screw_into_outlet = 0.0;  // the flights end where the outlet begins
+  double axis_height = 650.0;      // assumed: conveyor axis above the ground
+  double disc_d = 280.0;           // SPEC M4
+  double disc_t = 8.0;             // assumed
+  double disc_height = 250.0;      // SPEC M4: the disc above the ground
+  double blade_r_in = 30.0;        // assumed: the blade from the hub ...
+  double blade_h = 80.0;           // assumed: ... 80 mm tall ...
+  double blade_t = 10.0;           // assumed: ... 10 mm thick rubber
+  double funnel_half_x = 100.0;    // the funnel under the outlet narrows to +/- this in x ...
+  double funnel_gap = 30.0;        // ... and ends this far above the blades
+  double rubber_density = 1200.0;  // kg/m^3, assumed
   int segments = 72;
 };
 
