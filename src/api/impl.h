@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,11 +41,10 @@ struct Simulation::Impl {
   double complete_time = 0.0;
   long complete_steps = 0;
   bool finished = false;
-  std::string out_text;  // out, for Simulation::out()
+  std::string out_text;  // out as text, for Simulation::out()
   std::function<std::string()> stop_check;
   std::string stop_reason;
   std::function<void(double)> progress;
-  std::vector<std::string> changes;  // API changes, as summary.json says them
 
   // `tilth run`'s start: fresh (bed prepared or loaded) or from options.resume's
   // latest checkpoint; with an output folder, summary.json "running" first.

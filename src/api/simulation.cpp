@@ -134,6 +134,7 @@ void Simulation::Impl::start(const SimulationOptions& options) {
     if (!out.empty()) couple::remove_checkpoints(out.string());
     start_fresh();
   }
+  out_text = out.string();
   if (complete_at_start) return;
   if (!out.empty()) checkpoints = std::make_unique<couple::Checkpointer>(m, out.string(), info);
   sim->on_boundary = [this] {
@@ -214,7 +215,6 @@ double Simulation::Impl::wall_now() const {
 // A change a resume could not repeat: said in summary.json, and no checkpoint from here on
 // (those before it are removed: they would resume a run without the change).
 void Simulation::Impl::record_change(const std::string& what) {
-  changes.push_back(what);
   summary->add_change(what + " (set from the API: checkpoints stopped)");
   if (checkpoints && !checkpoints_stopped && checkpoints->written() > 0)
     couple::remove_checkpoints(out.string());
@@ -303,10 +303,7 @@ bool Simulation::has_bed() const { return impl_->running().has_bed(); }
 int Simulation::frames_written() const { return impl_->running().frames_written(); }
 int Simulation::paraview_written() const { return impl_->running().paraview_written(); }
 bool Simulation::already_complete() const { return impl_->complete_at_start; }
-const std::string& Simulation::out() const {
-  impl_->out_text = impl_->out.string();
-  return impl_->out_text;
-}
+const std::string& Simulation::out() const { return impl_->out_text; }
 std::string Simulation::last_checkpoint() const {
   const Impl& I = *impl_;
   return I.checkpoints && !I.checkpoints_stopped ? I.checkpoints->last_path() : std::string();
