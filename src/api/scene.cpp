@@ -2,6 +2,7 @@
 // program does, its bed, and the simulations made from it.
 #include <filesystem>
 
+#include "api/compile_scene.h"
 #include "api/impl.h"
 #include "core/error.h"
 #include "couple/bed_source.h"
@@ -10,13 +11,19 @@
 
 namespace tilth {
 
+model::Model api::compile_scene(const std::string& path,
+                                const std::vector<scene::Override>& overrides) {
+  scene::Document doc = scene::Document::load(path, overrides);
+  model::Model m = model::compile(scene::parse_scene(doc));
+  couple::check_steady_signals(m);
+  return m;
+}
+
 Scene::Scene(const std::string& path, const Settings& settings) {
   std::vector<scene::Override> overrides;
   for (const auto& [key, value] : settings) overrides.push_back({key, value});
-  scene::Document doc = scene::Document::load(path, overrides);
   auto impl = std::make_shared<Impl>();
-  impl->model = model::compile(scene::parse_scene(doc));
-  couple::check_steady_signals(impl->model);
+  impl->model = api::compile_scene(path, overrides);
   impl_ = std::move(impl);
 }
 

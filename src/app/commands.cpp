@@ -15,10 +15,10 @@
 
 #include <fmt/format.h>
 
+#include "api/compile_scene.h"
 #include "app/progress.h"
 #include "core/byte_io.h"
 #include "couple/bed_source.h"
-#include "couple/log_columns.h"
 #include "couple/simulation.h"
 #include "dem/bed/bed.h"
 #include "dem/bonds/bond_timestep.h"
@@ -49,10 +49,7 @@ double seconds_since(Clock::time_point t0) {
 model::Model load(const RunOptions& opt) {
   std::vector<scene::Override> overrides = opt.overrides;
   if (opt.end > 0) overrides.push_back({"time.end", fmt::format("{} s", opt.end)});
-  scene::Document doc = scene::Document::load(opt.scene, overrides);
-  model::Model m = model::compile(scene::parse_scene(doc));
-  couple::check_steady_signals(m);
-  return m;
+  return api::compile_scene(opt.scene, overrides);
 }
 
 const char* joint_type(const model::Joint& j) {

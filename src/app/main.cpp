@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include "app/commands.h"
 #include "api/version.h"
+#include "app/commands.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
