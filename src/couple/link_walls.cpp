@@ -46,19 +46,24 @@ void LinkWalls::begin_interval(const mbd::Multibody& machine) {
   for (std::size_t i = 0; i < links_.size(); ++i) start_[i] = machine.link_state(links_[i]);
 }
 
+Iso3 pose_after(const mbd::LinkState& s, double tau) {
+  // Constant twist about the centre of mass: c(t) = c0 + v tau, R(t) = exp(w tau) R0.
+  Iso3 pose = s.pose;
+  const double angle = s.w.norm() * tau;
+  if (angle > 0.0) {
+    Mat3 rot = Eigen::AngleAxisd(angle, s.w.normalized()).toRotationMatrix();
+    pose.linear() = rot * s.pose.linear();
+    pose.translation() = s.com + s.v * tau + rot * (s.pose.translation() - s.com);
+  } else {
+    pose.translation() += s.v * tau;
+  }
+  return pose;
+}
+
 void LinkWalls::place(double tau) {
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const mbd::LinkState& s = start_[i];
-    // Constant twist about the centre of mass: c(t) = c0 + v tau, R(t) = exp(w tau) R0.
-    Iso3 pose = s.pose;
-    const double angle = s.w.norm() * tau;
-    if (angle > 0.0) {
-      Mat3 rot = Eigen::AngleAxisd(angle, s.w.normalized()).toRotationMatrix();
-      pose.linear() = rot * s.pose.linear();
-      pose.translation() = s.com + s.v * tau + rot * (s.pose.translation() - s.com);
-    } else {
-      pose.translation() += s.v * tau;
-    }
+    const Iso3 pose = pose_after(s, tau);
     dem::MeshBody& b = walls_.bodies[i];
     b.wall.set_motion(pose, s.v, s.w);
     // Torques about the centre of mass, where Bullet takes link forces.

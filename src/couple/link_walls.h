@@ -12,6 +12,10 @@
 
 namespace tilth::couple {
 
+// Where a link in state `s` is `tau` seconds later if its twist stays constant (the motion
+// of the parts within a coupling interval).
+Iso3 pose_after(const mbd::LinkState& s, double tau);
+
 // Multi-rate scheme (docs/physics.md, "Coupling"): Bullet steps every k DEM steps. At the
 // start of an interval the walls take the links' pose and twist; within it they move with
 // that constant twist (exact for steady rotation and translation, first order otherwise);

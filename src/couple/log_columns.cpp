@@ -48,6 +48,9 @@ std::vector<std::string> log_columns(const model::Model& model) {
         c.emplace_back(l);
     if (model.bed->bonds)
       for (const char* b : {"bed.bonds", "bed.bonds_broken"}) c.emplace_back(b);
+    // The force the held particles put on each clamp (N, world): its reaction.
+    for (const scene::ClampSpec& cl : model.scene.bed->clamps)
+      for (const char* f : {".fx", ".fy", ".fz"}) c.push_back("clamp." + cl.name + f);
     for (const std::string& s : source_columns(model)) c.push_back(s);
     // metrics.throwing: the landed stalk taken out of the bed so far (couple/landing.h).
     if (model.scene.metrics.throwing)

@@ -95,6 +95,7 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir, By
     landing_->read_state(in);
     next_landing_step_ = static_cast<long>(in.get<std::int64_t>());
   }
+  if (clamps_) clamps_->read_state(in, *bed_);
   if (!at_boundary()) in.fail("was not written between coupling intervals");
 }
 
@@ -120,6 +121,7 @@ void Simulation::write_state(ByteWriter& out) const {
     landing_->write_state(out);
     out.put(static_cast<std::int64_t>(next_landing_step_));
   }
+  if (clamps_) clamps_->write_state(out);
 }
 
 void Simulation::add_wall_by_part(const WallByPart& before) {
@@ -171,6 +173,11 @@ void Simulation::set_up(const std::string& out_dir, bool resume, std::uint64_t l
   if (bed_ && model.bed->bonds) {
     bonds_ = std::make_unique<dem::Bonds>();
     if (!resume) form_bonds_when_due();
+  }
+  if (bed_ && !model.scene.bed->clamps.empty()) {
+    clamps_ = std::make_unique<Clamps>(model);
+    // A resumed run's clamps hold what the checkpoint says they held.
+    if (!resume) clamps_->grip(*bed_, mbd_.get());
   }
 
   columns_ = log_columns(model);
@@ -271,6 +278,11 @@ std::vector<double> Simulation::sample() const {
       v.push_back(static_cast<double>(bonds_->size()));
       v.push_back(static_cast<double>(bonds_->broken));
     }
+    if (clamps_)
+      for (std::size_t i = 0; i < clamps_->count(); ++i) {
+        const Vec3 f = clamps_->force(i);
+        v.insert(v.end(), {f.x(), f.y(), f.z()});
+      }
     if (sources_) sources_->sample(v);
     if (landing_) landing_->sample(v);
   }
@@ -350,11 +362,16 @@ void Simulation::form_bonds_when_due() {
 }
 
 void Simulation::dem_step(dem::MeshWalls* meshes) {
+  dem::StepHooks hooks;
+  if (clamps_) {
+    hooks.before_forces = [this](std::uint64_t) { clamps_->hold(*bed_); };
+    hooks.after_forces = [this](std::uint64_t) { clamps_->take_loads(*bed_); };
+  }
   if (bonds_) {
     form_bonds_when_due();
-    dem::advance_bonded(*model_.bed->dem, *bed_, *bonds_, 1, meshes);
+    dem::advance_bonded(*model_.bed->dem, *bed_, *bonds_, 1, meshes, hooks);
   } else {
-    dem::step(*model_.bed->dem, *bed_, meshes);
+    dem::advance(*model_.bed->dem, *bed_, 1, meshes, hooks);
   }
 }
 
@@ -389,6 +406,10 @@ void Simulation::step() {
       // dem::step computes forces at the end of its step: walls go where they will be then.
       walls_->place(static_cast<double>(j + 1) * dt);
     }
+    if (clamps_) {
+      if (j == 0) clamps_->begin_interval(mbd_.get());
+      clamps_->place(static_cast<double>(j + 1) * dt);
+    }
     {
       Timed t(wall_.bed);
       dem_step(walls_ ? &walls_->walls() : nullptr);
@@ -397,6 +418,7 @@ void Simulation::step() {
     if (walls_) walls_->accumulate();
     if (j == coupling_ - 1) {
       if (walls_) walls_->apply(*mbd_);
+      if (clamps_) clamps_->apply(*mbd_);
       mbd_->step();
     }
   }

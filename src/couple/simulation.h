@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/byte_io.h"
+#include "couple/clamps.h"
 #include "couple/frame_probe.h"
 #include "couple/landing.h"
 #include "couple/link_walls.h"
@@ -95,6 +96,7 @@ class Simulation {
   const WallClearance* wall_clearance() const { return clearance_.get(); }
   // The landed stalk (metrics.throwing), or nullptr.
   const Landing* landing() const { return landing_.get(); }
+  const Clamps* clamps() const { return clamps_.get(); }
   int frames_written() const { return frames_ ? frames_->written() : 0; }
   int paraview_written() const { return paraview_ ? paraview_->written() : 0; }
   const WallByPart& wall_by_part() const { return wall_; }
@@ -130,6 +132,7 @@ class Simulation {
   std::unique_ptr<LinkWalls> walls_;
   std::unique_ptr<Sources> sources_;   // when the scene has streams or nozzles
   std::unique_ptr<dem::Bonds> bonds_;  // when the scene has bed.bonds
+  std::unique_ptr<Clamps> clamps_;     // when the scene has bed.clamps
   bool bonds_formed_ = false;
   int coupling_ = 1;       // DEM steps per Bullet step
   double surface0_ = 0.0;  // m, the bed's surface at the start

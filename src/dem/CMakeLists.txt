@@ -1,7 +1,8 @@
 # tilth_dem: the discrete-element engine. Knows nothing of Bullet (DESIGN.md). The step and
 # what every family shares (Model, State, time step) sit here; each physics family has its
 # folder: contact (laws, kernel, batches), neighbour (grid and lists), mesh (moving
-# triangle-mesh walls), bonds, clumps, liquid, drag (air), bed (fill, settle, strew, tube, files).
+# triangle-mesh walls), bonds, clumps, clamps (particles held by a body), liquid, drag (air),
+# bed (fill, settle, strew, tube, files).
 # Triangle-mesh geometry is its own library (src/dem/mesh); mesh/mesh_walls.cpp applies the
 # contact law to it and belongs to tilth_dem.
 add_subdirectory(mesh)
@@ -11,6 +12,7 @@ add_library(tilth_dem model.cpp state.cpp state_io.cpp step.cpp timestep.cpp
   liquid/liquid.cpp liquid/liquid_parts.cpp
   bonds/bonds.cpp bonds/bond_form.cpp bonds/bond_timestep.cpp
   clumps/clump_template.cpp clumps/clumps.cpp clumps/clump_motion.cpp
+  clamps/clamp.cpp
   drag/air_drag.cpp
   bed/bed.cpp bed/factory.cpp bed/repose.cpp bed/strew.cpp bed/tube.cpp)
 target_link_libraries(tilth_dem PUBLIC tilth_core tilth_dem_mesh OpenMP::OpenMP_CXX

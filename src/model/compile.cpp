@@ -332,6 +332,19 @@ Model compile(const scene::SceneSpec& s) {
                                      src.name));
       m.stream_links.push_back(link_or_fail(m.machine, src.link, src.link_where));
     }
+    for (const scene::ClampSpec& c : s.bed->clamps) {
+      if (c.link.empty()) {
+        m.clamp_links.push_back(-1);
+        continue;
+      }
+      if (!m.has_machine())
+        throw InputError(c.link_where,
+                         fmt::format("bed.clamps.{}.link: the clamp is held by a machine link, "
+                                     "and this scene has no machine (leave link out to fix it "
+                                     "in space)",
+                                     c.name));
+      m.clamp_links.push_back(link_or_fail(m.machine, c.link, c.link_where));
+    }
   }
   if (m.bed && m.has_machine()) {
     for (const scene::NozzleSpec& nz : s.machine->nozzles) {

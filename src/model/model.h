@@ -85,6 +85,8 @@ struct Model {
   std::vector<NozzleModel> nozzles;
   // Per bed stream (bed->streams): the machine link it moves with, -1 for a fixed stream.
   std::vector<int> stream_links;
+  // Per bed.clamps entry: the machine link that holds it, -1 for a clamp fixed in space.
+  std::vector<int> clamp_links;
   std::vector<int> roller_links;  // URDF link of each scene output.rollers entry
 
   bool has_machine() const { return scene.machine.has_value(); }

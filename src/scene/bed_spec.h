@@ -158,6 +158,18 @@ struct StrewSpec {
   std::uint64_t seed = 1;
 };
 
+// bed.clamps.NAME: the plain spheres whose centres lie in `region` (world, m) when the run
+// starts, held rigidly by a machine link (or fixed in space), which carries their reaction
+// (SPEC M3's rotary cutting rig: straw clamped at both ends; dem/clamps/clamp.h).
+struct ClampSpec {
+  std::string name;
+  SourceLocation where;
+  std::array<Vec3, 2> region{};  // m, lo and hi
+  SourceLocation region_where;
+  std::string link;  // "" = fixed in space
+  SourceLocation link_where;
+};
+
 struct BedSpec {
   SourceLocation where;
   std::vector<MaterialSpec> materials;
@@ -188,6 +200,7 @@ struct BedSpec {
   std::optional<LiquidModelSpec> liquid;
   std::optional<AirDragSpec> drag;  // absent: no air drag
   std::vector<SourceSpec> sources;
+  std::vector<ClampSpec> clamps;        // none: nothing held
   std::vector<TemplateSpec> templates;  // rigid clumps (none: nothing allocated)
   std::vector<StrewSpec> strew;         // clumps laid on the bed when it is prepared
   std::string file;                     // where the settled bed is kept ("" = nowhere)

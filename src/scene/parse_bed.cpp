@@ -120,6 +120,24 @@ LiquidModelSpec read_liquid(Reader r) {
 
 }  // namespace
 
+ClampSpec read_clamp(const std::string& name, Reader r) {
+  ClampSpec c;
+  c.name = name;
+  c.where = r.where();
+  Reader reg = r.map("region");
+  c.region_where = r.where("region");
+  const Vec3 lo = reg.vec3("lo", dim::kLength), hi = reg.vec3("hi", dim::kLength);
+  if ((hi.array() <= lo.array()).any()) reg.fail("hi", "must be above lo in x, y and z");
+  reg.finish();
+  c.region = {lo, hi};
+  if (r.has("link")) {
+    c.link = r.string("link");
+    c.link_where = r.where("link");
+  }
+  r.finish();
+  return c;
+}
+
 BedSpec read_bed(Reader r, const std::string& scene_folder) {
   BedSpec b;
   b.where = r.where();
@@ -181,6 +199,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);
   if (auto dr = r.optional_map("drag")) b.drag = read_drag(*dr);
   for (auto& [name, sr] : r.named_maps("sources")) b.sources.push_back(read_source(name, sr));
+  for (auto& [name, cr] : r.named_maps("clamps")) b.clamps.push_back(read_clamp(name, cr));
   for (auto& [name, tr] : r.named_maps("templates")) b.templates.push_back(read_template(name, tr));
   for (auto& [name, sr] : r.named_maps("strew")) {
     b.strew.push_back(read_strew(name, sr));

@@ -270,6 +270,11 @@ const std::vector<Case> kCases = {
      check("m4_factory_outside.yaml", {"--set", "bed.drag.materials.stalk.coefficient=-0.1"}),
      "--set bed.drag.materials.stalk.coefficient=-0.1: error: ",
      {"bed.drag.materials.stalk.coefficient: '-0.1' is out of range"}},
+    {"clamp_on_a_link_without_machine",
+     check("clamp_on_a_link.yaml"),
+     "clamp_on_a_link.yaml:18:13: error: ",
+     {"bed.clamps.left.link: the clamp is held by a machine link, and this scene has no "
+      "machine"}},
     {"bonds_unknown_material",
      check("bonds_unknown_material.yaml"),
      "bonds_unknown_material.yaml:16:15: error: ",

@@ -2,8 +2,8 @@
 // SIGKILL at a random moment, by a full disk) and resumed ends with the state hash and the
 // log.csv bytes of the run that went straight through. Scenes: the M1 unit (loops, motor,
 // link walls in the soil, nozzles, liquid) on a small strip, a bed with streams of liquid
-// droplets and straw clumps, and the bonded M3 beam under its nose (coupling 20). Changed
-// scenes, finished runs and damaged checkpoints are refused or skipped with a message.
+// droplets and straw clumps, and the bonded M3 beam, clamped at both ends, under its nose (coupling
+// 20). Changed scenes, finished runs and damaged checkpoints are refused or skipped with a message.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -355,34 +355,21 @@ TEST(ResumeBed, StreamsOfDropletsAndClumpsContinueBitForBit) {
   EXPECT_NE(log.find("source.straw.made"), std::string::npos);
 }
 
-TEST(ResumeBonded, TheM3BeamUnderItsNoseContinuesBitForBit) {
+TEST(ResumeBonded, TheClampedM3BeamUnderItsNoseContinuesBitForBit) {
   TempDir dir;
   // tests/support: compile_m3_small_beam's overrides (41 rings of 6 spheres, 82 mm), at the
   // scene's 30x loading rate.
   const std::vector<std::string> args = {
-      tilth::testing::source_dir() + "/scenes/m3_straw_bending.yaml",
+      tilth::testing::source_dir() + "/scenes/m3_straw_bending.yaml", "--set",
+      "bed.tube.radius=1 mm", "--set", "bed.tube.length=82 mm", "--set",
+      "bed.tube.outer_diameter=6.9 mm", "--set", "bed.tube.wall=2 mm", "--set", "bed.tube.rings=41",
+      "--set", "bed.tube.per_ring=6", "--set", "straw_z=3.455 mm", "--set",
+      "bed.bonds.max_gap=0.5 mm", "--set", "travel=1.2 mm", "--set", "nose_speed=9000 mm/min",
+      "--set", "output.checkpoint_every=1 ms",
+      // Both ends clamped (fixed): what the clamps hold comes from the checkpoint.
       "--set",
-      "bed.tube.radius=1 mm",
-      "--set",
-      "bed.tube.length=82 mm",
-      "--set",
-      "bed.tube.outer_diameter=6.9 mm",
-      "--set",
-      "bed.tube.wall=2 mm",
-      "--set",
-      "bed.tube.rings=41",
-      "--set",
-      "bed.tube.per_ring=6",
-      "--set",
-      "straw_z=3.455 mm",
-      "--set",
-      "bed.bonds.max_gap=0.5 mm",
-      "--set",
-      "travel=1.2 mm",
-      "--set",
-      "nose_speed=9000 mm/min",
-      "--set",
-      "output.checkpoint_every=1 ms"};
+      "bed.clamps={left: {region: {lo: [-41 mm, -5 mm, -2 mm], hi: [-37 mm, 5 mm, 9 mm]}}, "
+      "right: {region: {lo: [37 mm, -5 mm, -2 mm], hi: [41 mm, 5 mm, 9 mm]}}}"};
   const fs::path a = dir.path() / "a", b = dir.path() / "b";
   ASSERT_EQ(
       tilth(std::vector<std::string>{"run"} + args + std::vector<std::string>{"--out", a.string()},
@@ -404,6 +391,7 @@ TEST(ResumeBonded, TheM3BeamUnderItsNoseContinuesBitForBit) {
   expect_same_run(a, b);
   const std::string log = slurp(a / "log.csv");
   EXPECT_NE(log.find("bed.bonds"), std::string::npos) << "the scene has no bonds";
+  EXPECT_NE(log.find("clamp.right.fz"), std::string::npos) << "the scene has no clamps";
 }
 
 // The M1 unit without soil, its shovel digging into a ground plane each turn (Bullet

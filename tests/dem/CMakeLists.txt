@@ -6,6 +6,7 @@ tilth_add_test(dem_test model_test.cpp box_test.cpp timestep_test.cpp repose_tes
   mesh/mesh_wall_force_test.cpp
   bonds/bond_test.cpp bonds/bond_timestep_test.cpp
   clumps/clump_test.cpp
+  clamps/clamp_test.cpp
   drag/air_drag_test.cpp
   liquid/liquid_test.cpp liquid/liquid_parts_test.cpp
   bed/bed_test.cpp bed/factory_test.cpp)

@@ -9,7 +9,7 @@
 # keep the test command well under 30 minutes (the Release ctest runs them): the
 # coupled-scene, rendering, report, study-runner and resume programs, the library's install
 # and Python tests (the shared library is not built here), and, among the tests
-# built, those in `heavy` (over 2 s each in Release).
+# built, those in `heavy` (over 2 s each in Release, or over 14 s here).
 # Any sanitizer report fails its test (leaks inside OSMesa are suppressed: lsan.supp says
 # why). Prints the ctest summary; exits non-zero when a test fails.
 #   bash tools/sanitize/unit_tests.sh
@@ -25,6 +25,12 @@ cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]}" > /dev/null
 heavy='_NOT_BUILT$|^api\.|^python\.|^scene_check\.|^report\.in_browser$|^meshgen_committed_files_match$|^app_resume_test$'
 heavy+='|^(M1Unit|DemRepose)\.|^Factory\.(CrankAngle|ClumpStream)|^Strew\.BondedStubble'
 heavy+='|^(Liquid|ClumpMotion)\.ResultsDoNotDependOnTheThreadCount|^StudyRunner\.|^DemBed\.SettledM1Soil'
+# And the eight that take over 14 s each here (245 s of the 395 s this ctest took): long runs
+# of code the lighter tests of their families run too (11 ClumpMotion, 7 Liquid, 5 Factory,
+# 5 BondTimeStep tests in all).
+heavy+='|^ClumpMotion\.(ClumpGasConservesMomentum|ElasticFrictionlessClumpsKeepTheirEnergy)'
+heavy+='|^BondTimeStep\.LanczosEqualsTheDenseLargestEigenvalue$|^Liquid\.(LongMixingRun|ClumpsSoakUpLiquid)'
+heavy+='|^Factory\.(NozzleDropletsLeaveInsideTheirCone|StreamByMassKeepsItsAccount|StreamMakesRateTimesDuration)'
 cd build-fuzz
 # halt_on_error: a UB report fails the test instead of scrolling past.
 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/../tools/sanitize/lsan.supp \
