@@ -1,10 +1,17 @@
 # Tests mirror src/: tests/<module>/ tests src/<module>/.
 # TILTH_TEST_DATA points the tests at the repository's models, meshes and scenes.
+# tilth_add_test(NAME [COST seconds] SOURCES...): COST orders a clean build's ctest run
+# (tests/app/CMakeLists.txt says why); every test of the program gets it.
 function(tilth_add_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "COST" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE GTest::gtest_main tilth_warnings)
   target_compile_definitions(${name} PRIVATE TILTH_SOURCE_DIR="${TILTH_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_COST)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${arg_COST})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(support)

@@ -4,6 +4,11 @@
 # Exits non-zero if anything fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Why passive: ctest runs two tests at once on two cores, and OpenMP's threads spinning at
+# their barriers then take the cores from the other test (two tine-coupling tests at once:
+# 42 s spinning, 13 s passive; the whole Release ctest 205 s against 176 s, 2026-12-18).
+# A run of tilth alone keeps OpenMP's default.
+export OMP_WAIT_POLICY=passive
 bash tools/setup.sh
 cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DTILTH_WERROR=ON
 cmake --build build-test -j"$(nproc)"

@@ -22,4 +22,6 @@ target_compile_definitions(app_resume_test PRIVATE TILTH_SOURCE_DIR="${TILTH_SOU
   TILTH_BIN="$<TARGET_FILE:tilth>")
 add_dependencies(app_resume_test tilth)
 add_test(NAME app_resume_test COMMAND app_resume_test)
-set_tests_properties(app_resume_test PROPERTIES TIMEOUT 900)
+# COST: the longest tests start first (a clean build has no timings of its own for ctest to
+# order by; last measured seconds), so none of them is left running alone at the end.
+set_tests_properties(app_resume_test PROPERTIES TIMEOUT 900 COST 60)

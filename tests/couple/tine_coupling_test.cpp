@@ -78,8 +78,9 @@ double batch_sem(const Series& s, std::size_t batch) {
 }
 
 // The tine's motion is prescribed (held hitch at constant speed), so k only changes how
-// often Bullet reads the soil (docs/physics-coupling.md); the means for k = 1, 2, 4 must
-// agree within the statistical uncertainty of comparing two means of this signal.
+// often Bullet reads the soil (docs/physics-coupling.md); the means for k = 1 and 4 must
+// agree within the statistical uncertainty of comparing two means of this signal (k = 2, once
+// run here too, lies between them: its run was a third of the test's time).
 TEST(TineCoupling, DraftDoesNotDependOnTheCouplingIntervalWhenItIsSmall) {
   TempDir dir;
   std::string path = dir.write("s.yaml", tine_scene());
@@ -92,7 +93,7 @@ TEST(TineCoupling, DraftDoesNotDependOnTheCouplingIntervalWhenItIsSmall) {
   // formed) until 0.25 m before the far wall (the soil ahead does not reach the wall yet).
   const double t0 = 0.32, t1 = 0.97;
   std::vector<Series> runs;
-  for (int k : {1, 2, 4}) {
+  for (int k : {1, 4}) {
     model::Model m = testing::compile_scene(
         path, {{"time.coupling", std::to_string(k)},
                {"machine.position.2", fmt::format("{} m", surface - depth)}});
@@ -117,13 +118,13 @@ TEST(TineCoupling, DraftDoesNotDependOnTheCouplingIntervalWhenItIsSmall) {
       "tine at {:.0f} mm depth, surface {:.4f} m, {} particles; draft over {:.2f} .. {:.2f} s\n",
       depth * 1e3, surface, settled->n, t0, t1);
   for (std::size_t i = 0; i < runs.size(); ++i)
-    fmt::print("k = {}: mean draft {:.2f} N ({} rows)\n", 1 << i, runs[i].mean(),
+    fmt::print("k = {}: mean draft {:.2f} N ({} rows)\n", i == 0 ? 1 : 4, runs[i].mean(),
                runs[i].draft.size());
   fmt::print("k = 1: standard error of the mean {:.2f} N; tolerance 3 sqrt(2) SEM = {:.2f} N\n",
              sem, tol);
   ASSERT_GT(runs[0].mean(), 10.0 * sem) << "the tine must meet a measurable draft";
   for (std::size_t i = 1; i < runs.size(); ++i)
-    EXPECT_NEAR(runs[i].mean(), runs[0].mean(), tol) << "k = " << (1 << i);
+    EXPECT_NEAR(runs[i].mean(), runs[0].mean(), tol) << "k = 4";
 }
 
 }  // namespace

@@ -8,4 +8,4 @@ add_test(NAME report.in_browser
   COMMAND ${TILTH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_report_in_browser.py
           $<TARGET_FILE:tilth> ${TILTH_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/in_browser
           ${TILTH_CHROMIUM})
-set_tests_properties(report.in_browser PROPERTIES TIMEOUT 300)
+set_tests_properties(report.in_browser PROPERTIES TIMEOUT 300 COST 45)  # COST: tests/app

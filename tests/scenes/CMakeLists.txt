@@ -12,4 +12,10 @@ foreach(scene ${tilth_scenes})
     COMMAND bash ${TILTH_SOURCE_DIR}/tools/check_scenes.sh --tilth $<TARGET_FILE:tilth>
       --short 300 --out ${CMAKE_BINARY_DIR}/scene_check ${scene})
   set_tests_properties(scene_check.${name} PROPERTIES TIMEOUT 600 LABELS scenes)
+  # COST (tests/app/CMakeLists.txt): the three whose short check prepares a large bed.
+  if(name MATCHES "^(m1_machine|m1_bin)$")
+    set_tests_properties(scene_check.${name} PROPERTIES COST 35)
+  elseif(name STREQUAL "m2_bonded_soil")
+    set_tests_properties(scene_check.${name} PROPERTIES COST 20)
+  endif()
 endforeach()

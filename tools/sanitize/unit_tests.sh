@@ -32,6 +32,8 @@ heavy+='|^ClumpMotion\.(ClumpGasConservesMomentum|ElasticFrictionlessClumpsKeepT
 heavy+='|^BondTimeStep\.LanczosEqualsTheDenseLargestEigenvalue$|^Liquid\.(LongMixingRun|ClumpsSoakUpLiquid)'
 heavy+='|^Factory\.(NozzleDropletsLeaveInsideTheirCone|StreamByMassKeepsItsAccount|StreamMakesRateTimesDuration)'
 cd build-fuzz
+# Two tests at once on two cores: OpenMP threads that wait without spinning (tools/test.sh).
+export OMP_WAIT_POLICY=passive
 # halt_on_error: a UB report fails the test instead of scrolling past.
 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$PWD/../tools/sanitize/lsan.supp \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
