@@ -80,13 +80,19 @@ std::unique_ptr<dem::State> make_tube(const model::BedModel& bed, BedReport& r,
                                       const std::function<void(const std::string&)>& progress) {
   auto t0 = std::chrono::steady_clock::now();
   auto state = std::make_unique<dem::State>();
+  const scene::TubeSpec& spec = *bed.spec.tube;
+  for (int k = 0; k < spec.copies; ++k) {
+    dem::TubeFill tf = model::tube_fill(bed);
+    tf.centre += (k - 0.5 * (spec.copies - 1)) * spec.spacing;
+    dem::fill_tube(*state, tf);
+  }
   const dem::TubeFill tf = model::tube_fill(bed);
-  dem::fill_tube(*state, tf);
   if (progress)
     progress(
-        fmt::format("bed: a tube of {} spheres ({} rings of {}; pitch {:.4g} mm, chord {:.4g} "
-                    "mm)",
-                    state->n, tf.rings, tf.per_ring, tf.pitch() * 1e3, tf.chord() * 1e3));
+        fmt::format("bed: {} tube{} of {} spheres ({} rings of {}; pitch {:.4g} mm, chord "
+                    "{:.4g} mm)",
+                    spec.copies, spec.copies > 1 ? "s" : "", tf.count(), tf.rings, tf.per_ring,
+                    tf.pitch() * 1e3, tf.chord() * 1e3));
   r.settled = true;
   measure(bed, *state, r);
   r.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

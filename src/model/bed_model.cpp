@@ -93,6 +93,19 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
       throw InputError(b.tube->material_where,
                        fmt::format("'{}' is the bin's material: the tube is made of particles",
                                    b.tube->material));
+    // Copies bonded to each other would be one straw: the gap between them must exceed the
+    // bonds' reach (a contact radius reaches 2 R_c - 2 r between centres' surfaces).
+    const scene::TubeSpec& t = *b.tube;
+    if (t.copies > 1 && b.bonds) {
+      const double gap = t.spacing.norm() - (t.outer_diameter - t.wall + 2.0 * t.radius);
+      const double reach =
+          b.bonds->max_gap >= 0.0 ? b.bonds->max_gap : 2.0 * (b.bonds->contact_radius - t.radius);
+      if (gap <= reach)
+        throw InputError(t.spacing_where,
+                         fmt::format("the tube's copies are {:g} m apart at their surfaces, within "
+                                     "the bonds' reach of {:g} m: they would be bonded into one",
+                                     gap, reach));
+    }
   }
 
   // Pairs: each unordered pair once; pairs no particle can take part in (wall-wall) may be
@@ -287,8 +300,8 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
       b.fill ? (b.fill->region ? (*b.fill->region)[1].z() : b.bin_lo.z() + b.fill->height)
              : b.bin_hi.z();
   if (b.tube)
-    fill_top = b.tube->centre.z() + 0.5 * b.tube->length * std::abs(b.tube->axis.z()) +
-               0.5 * b.tube->outer_diameter;
+    fill_top = b.tube->centre.z() + 0.5 * (b.tube->copies - 1) * std::abs(b.tube->spacing.z()) +
+               0.5 * b.tube->length * std::abs(b.tube->axis.z()) + 0.5 * b.tube->outer_diameter;
   // Why the margins: particles thrown above the bin or past its ends are lost, not tracked.
   ms.domain.lo = b.bin_lo - Vec3(0.0, 0.0, 0.05);
   ms.domain.hi = Vec3(b.bin_hi.x(), b.bin_hi.y(), std::max(b.bin_hi.z(), fill_top) + 1.0);
@@ -313,7 +326,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   }
   if (b.tube) {
     bm.kinds.push_back({bm.fill_material, b.tube->radius});
-    bm.fill_count = tube_fill(bm).count();
+    bm.fill_count = tube_fill(bm).count() * static_cast<std::size_t>(b.tube->copies);
   }
   bm.kinds.insert(bm.kinds.end(), source_kinds.begin(), source_kinds.end());
   // The blow-up speed bound must leave room for what the sources throw in (dem::Model).
@@ -382,6 +395,9 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
         "{:.17g} {:.17g}\n",
         t.material, t.radius, t.length, t.outer_diameter, t.wall, t.rings, t.per_ring, t.axis.x(),
         t.axis.y(), t.axis.z(), t.centre.x(), t.centre.y(), t.centre.z(), t.angle);
+    if (t.copies > 1)
+      r += fmt::format("tube copies {} {:.17g} {:.17g} {:.17g}\n", t.copies, t.spacing.x(),
+                       t.spacing.y(), t.spacing.z());
   }
   for (const scene::TemplateSpec& t : b.templates)
     r += fmt::format("template {} {} {} {:.17g} {:.17g}\n", t.name, t.material, t.spheres, t.radius,

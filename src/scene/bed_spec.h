@@ -62,6 +62,11 @@ struct TubeSpec {
   Vec3 axis = Vec3::UnitX();   // unit
   Vec3 centre = Vec3::Zero();  // m, the tube's middle
   double angle = 0.0;          // rad, of the first sphere of each ring from the lowest point
+  // Copies side by side (SPEC M3's rotary rig cuts five straws): copy k centred at
+  // centre + (k - (copies - 1) / 2) spacing.
+  int copies = 1;
+  Vec3 spacing = Vec3::Zero();  // m
+  SourceLocation spacing_where;
 };
 
 // bed.bonds: bonded-particle model (SPEC M3 bond law, docs/bonds.md): which particles are

@@ -190,10 +190,16 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   if (auto tr = r.optional_map("tube")) {
     if (b.fill) r.fail("tube", "give fill: (a lattice) or tube: (a tube of spheres), not both");
     b.tube = read_tube(*tr);
-    const Vec3 c = b.tube->centre;
-    if ((c.array() < b.bin_lo.array()).any() ||
-        (c.head<2>().array() > b.bin_hi.head<2>().array()).any())
-      tr->fail("centre", "the tube's centre must lie inside the bin");
+    const TubeSpec& t = *b.tube;
+    // Every copy's centre (the outermost two decide).
+    for (double k : {-0.5 * (t.copies - 1), 0.5 * (t.copies - 1)}) {
+      const Vec3 c = t.centre + k * t.spacing;
+      if ((c.array() < b.bin_lo.array()).any() ||
+          (c.head<2>().array() > b.bin_hi.head<2>().array()).any())
+        tr->fail(t.copies > 1 ? "spacing" : "centre",
+                 t.copies > 1 ? "the outermost copies' centres must lie inside the bin"
+                              : "the tube's centre must lie inside the bin");
+    }
   }
   if (auto br = r.optional_map("bonds")) b.bonds = read_bonds(*br);
   if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);

@@ -1,6 +1,8 @@
 // bed.tube and bed.bonds of a scene -> TubeSpec, BondsSpec.
 #include "scene/parse_bonded.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace tilth::scene {
@@ -23,7 +25,20 @@ TubeSpec read_tube(Reader r) {
   t.axis.normalize();
   t.centre = r.vec3("centre", dim::kLength);
   t.angle = r.quantity_or("angle", dim::kAngle, 0.0);
+  t.copies = r.integer_or("copies", 1, 1, 1000);
+  if (r.has("spacing")) {
+    t.spacing_where = r.where("spacing");
+    t.spacing = r.vec3("spacing", dim::kLength);
+  } else if (t.copies > 1) {
+    r.fail("copies", "copies side by side need a spacing: (their centres' step)");
+  }
   r.finish();
+  // Copies closer than the tube's spheres span across it would lie inside each other.
+  const double across = t.outer_diameter - t.wall + 2.0 * t.radius;
+  if (t.copies > 1 && t.spacing.norm() < across)
+    r.fail("spacing", fmt::format("copies {:g} m apart overlap: the tube's spheres span {:g} m "
+                                  "across it",
+                                  t.spacing.norm(), across));
   if (t.wall > 0.5 * t.outer_diameter)
     r.fail("wall", fmt::format("a wall of {:g} m is thicker than the tube's radius {:g} m", t.wall,
                                0.5 * t.outer_diameter));

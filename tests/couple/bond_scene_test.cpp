@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.h"
 #include "couple/bed_source.h"
 #include "couple/frame_probe.h"
 #include "couple/simulation.h"
@@ -71,6 +72,39 @@ TEST(BondScene, StrawSceneMakesTheSpecTubeAndBondsItsNeighbours) {
   EXPECT_EQ(sim.bonds()->size(), 24u * 205u + 24u * 204u);
   EXPECT_TRUE(has_column(sim.columns(), "bed.bonds"));
   EXPECT_TRUE(has_column(sim.columns(), "bed.bonds_broken"));
+}
+
+// bed.tube.copies: the small beam three times side by side, 10 mm apart across (3.1 mm
+// between their spheres, past the 0.5 mm bond reach): three straws, each bonded as one alone.
+TEST(BondScene, TubeCopiesAreSeparateStrawsSideBySide) {
+  couple::BedReport report;
+  model::Model one = testing::compile_m3_small_beam({});
+  auto bed_one = couple::prepare_bed(*one.bed, report);
+  couple::Simulation sim_one(one, "", std::move(bed_one));
+  model::Model three = testing::compile_m3_small_beam(
+      {{"bed.tube.copies", "3"}, {"bed.tube.spacing", "[0, 10 mm, 0]"}});
+  EXPECT_EQ(three.bed->fill_count, 3 * one.bed->fill_count);
+  auto bed = couple::prepare_bed(*three.bed, report);
+  ASSERT_EQ(bed->n, 3 * one.bed->fill_count);
+  for (std::size_t i = 0; i < bed->n; ++i) {
+    const std::size_t k = i / one.bed->fill_count;  // copies are made one after another
+    EXPECT_NEAR(bed->y[i] - sim_one.bed().y[i % one.bed->fill_count],
+                (static_cast<double>(k) - 1.0) * 0.01, 1e-12);
+  }
+  couple::Simulation sim(three, "", std::move(bed));
+  EXPECT_EQ(sim.bonds()->size(), 3 * sim_one.bonds()->size());
+  // Closer than their span, or within the bonds' reach: refused at the spacing.
+  auto refused = [](const std::string& spacing, const std::string& what) {
+    try {
+      testing::compile_m3_small_beam({{"bed.tube.copies", "2"}, {"bed.tube.spacing", spacing}});
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << spacing << " accepted";
+  };
+  refused("[0, 6 mm, 0]", "overlap");
+  refused("[0, 7.2 mm, 0]", "within the bonds' reach");
 }
 
 // Model only what a scene needs: without bed.bonds there is no bond state and no column.
