@@ -100,6 +100,24 @@ void add_throwing(const model::Model& m, const couple::Simulation& sim, const fs
   }
 }
 
+// metrics.peaks: each signal's largest magnitude over the statistics' rows, and when.
+void add_peaks(const model::Model& m, const couple::Simulation& sim, post::Json& metrics) {
+  const std::vector<std::string>& cols = sim.columns();
+  for (const scene::PeakSpec& p : m.scene.metrics.peaks) {
+    const auto k =
+        static_cast<std::size_t>(std::find(cols.begin(), cols.end(), p.signal) - cols.begin());
+    const std::vector<double>& rows = sim.window_rows();
+    double peak = 0.0, at = 0.0;
+    for (std::size_t r = 0; r + cols.size() <= rows.size(); r += cols.size())
+      if (std::abs(rows[r + k]) > std::abs(peak)) {
+        peak = rows[r + k];
+        at = rows[r];
+      }
+    metrics[p.name] = peak;  // signed: the signal's value at its largest magnitude
+    metrics[p.name + "_at_s"] = at;
+  }
+}
+
 }  // namespace
 
 void Simulation::Impl::start(const SimulationOptions& options) {
@@ -250,10 +268,11 @@ std::vector<std::string> Simulation::Impl::finish() {
     if (m.scene.output.report && !out.empty()) write_report_of(out);
     return summary->warnings();
   }
-  if (m.scene.metrics.mixing_index || m.scene.metrics.throwing) {
+  if (m.scene.metrics.mixing_index || m.scene.metrics.throwing || !m.scene.metrics.peaks.empty()) {
     post::Json metrics = post::Json::object();
     if (m.scene.metrics.mixing_index) add_mixing_index(m, *sim, out, metrics);
     if (m.scene.metrics.throwing && sim->landing()) add_throwing(m, *sim, out, metrics);
+    add_peaks(m, *sim, metrics);
     summary->set_metrics(metrics);
   }
   summary->write("complete");

@@ -60,9 +60,17 @@ std::vector<std::string> log_columns(const model::Model& model) {
 }
 
 void check_steady_signals(const model::Model& model) {
+  const std::vector<std::string> columns = log_columns(model);
+  for (const scene::PeakSpec& p : model.scene.metrics.peaks) {
+    if (std::find(columns.begin() + 1, columns.end(), p.signal) != columns.end()) continue;
+    std::string known;
+    for (std::size_t k = 1; k < columns.size(); ++k) known += (k > 1 ? ", " : "") + columns[k];
+    throw InputError(p.signal_where, fmt::format("metrics.peaks.{}: '{}' is not a signal of "
+                                                 "this run's log; it has {}",
+                                                 p.name, p.signal, known));
+  }
   const auto& chosen = model.scene.output.steady_signals;
   if (!chosen) return;
-  const std::vector<std::string> columns = log_columns(model);
   for (const auto& [name, where] : *chosen) {
     if (name != "t" && std::find(columns.begin(), columns.end(), name) != columns.end()) continue;
     std::string known;

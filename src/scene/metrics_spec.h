@@ -1,6 +1,6 @@
 // MetricsSpec: the published metrics a scene computes at the end of its run (summary.json
-// `metrics`), as plain SI structs: SPEC M1's mixing index (metrics/mixing_index.h) and M4's
-// throwing width and uniformity (metrics/throwing.h).
+// `metrics`), as plain SI structs: SPEC M1's mixing index (metrics/mixing_index.h), M4's
+// throwing width and uniformity (metrics/throwing.h), and signals' peaks (M3's torque).
 #pragma once
 
 #include <optional>
@@ -57,9 +57,19 @@ struct ThrowingSpec {
   bool image = true;          // DIR/throwing.png, the stretch from above by landed mass
 };
 
+// metrics.peaks.NAME: the largest magnitude a logged signal reached over the logged rows
+// from output.stats_from on (SPEC M3's peak shaft torque while cutting), under NAME.
+struct PeakSpec {
+  std::string name;  // e.g. peak_cutting_torque_Nm: the unit in the name
+  SourceLocation where;
+  std::string signal;  // a log.csv column
+  SourceLocation signal_where;
+};
+
 struct MetricsSpec {
   std::optional<MixingIndexSpec> mixing_index;
   std::optional<ThrowingSpec> throwing;
+  std::vector<PeakSpec> peaks;
 };
 
 }  // namespace tilth::scene

@@ -120,6 +120,15 @@ MetricsSpec read_metrics(Reader r, const std::optional<BedSpec>& bed) {
   MetricsSpec m;
   if (auto mi = r.optional_map("mixing_index")) m.mixing_index = read_mixing_index(*mi, bed);
   if (auto th = r.optional_map("throwing")) m.throwing = read_throwing(*th, bed);
+  for (auto& [name, pr] : r.named_maps("peaks")) {
+    PeakSpec p;
+    p.name = name;
+    p.where = pr.where();
+    p.signal = pr.string("signal");
+    p.signal_where = pr.where("signal");
+    pr.finish();
+    m.peaks.push_back(p);
+  }
   r.finish();
   return m;
 }

@@ -176,7 +176,9 @@ TEST(PublicApi, AddedSourceMakesParticlesAndBadOnesAreRefused) {
 TEST(PublicApi, OutputsAreThoseOfTilthRun) {
   Folder dir;
   tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml",
-                     {{"time.end", "0.1 s"}, {"output.frames.every", "10 s"}});
+                     {{"time.end", "0.1 s"},
+                      {"output.frames.every", "10 s"},
+                      {"metrics.peaks", "{peak_crank_torque_Nm: {signal: crank.torque}}"}});
   const fs::path out = dir.path / "run";
   tilth::Simulation sim = scene.simulation({out.string(), ""});
   EXPECT_NE(read(out / "summary.json").find("\"running\""), std::string::npos);
@@ -187,6 +189,25 @@ TEST(PublicApi, OutputsAreThoseOfTilthRun) {
   EXPECT_NE(summary.find("crank.torque"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "log.csv"));
   EXPECT_THROW(sim.finish(), tilth::InputError);
+  // metrics.peaks: the crank torque where its magnitude is largest in log.csv.
+  std::istringstream log(read(out / "log.csv"));
+  std::string line, cell;
+  std::getline(log, line);
+  std::size_t col = 0;
+  for (std::istringstream h(line); std::getline(h, cell, ','); ++col)
+    if (cell == "crank.torque") break;
+  double peak = 0.0;
+  while (std::getline(log, line)) {
+    std::istringstream r(line);
+    for (std::size_t c = 0; c <= col; ++c) std::getline(r, cell, ',');
+    const double v = std::stod(cell);
+    if (std::abs(v) > std::abs(peak)) peak = v;
+  }
+  const std::string key = "\"peak_crank_torque_Nm\": ";
+  const std::size_t at = summary.rfind(key);  // the metrics, after the settings echo
+  ASSERT_NE(at, std::string::npos) << "no metrics.peak_crank_torque_Nm";
+  EXPECT_NEAR(std::stod(summary.substr(at + key.size())), peak, 1e-9 * std::abs(peak));
+  EXPECT_GT(std::abs(peak), 1.0) << "the crank carries its unit's inertia";
 }
 
 TEST(PublicApi, AChangeFromTheApiStopsCheckpoints) {

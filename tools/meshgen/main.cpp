@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bending_rig.h"
+#include "rotary_rig.h"
 #include "m1_machine.h"
 #include "m1_model.h"
 #include "m4_side_throw.h"
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
       auto files = generate_all();
       files.merge(generate_rigs());
       files.merge(generate_bending_rig());
+      files.merge(generate_rotary_rig());
       files.merge(generate_m1_machine());
       files.merge(generate_m4_machine());
       for (const auto& [rel, bytes] : files) {

@@ -58,37 +58,30 @@ void append_mesh(TriMesh& into, const TriMesh& part, const Vec3& offset) {
   into.shells += part.shells;
 }
 
-void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickness, double pitch,
-                        double turns, double phase, double y_start, int segments_per_turn) {
-  if (!(0.0 <= r_in && r_in < r_out) || !(thickness > 0.0) || !(turns > 0.0) ||
-      segments_per_turn < 3)
-    throw std::invalid_argument("add_helical_flight: bad sizes");
-  const int n = std::max(1, static_cast<int>(std::ceil(turns * segments_per_turn)));
+void add_swept_section(TriMesh& mesh, const std::vector<std::vector<Vec3>>& stations) {
+  const std::size_t nc = stations.empty() ? 0 : stations[0].size();
+  if (stations.size() < 2 || nc < 3)
+    throw std::invalid_argument("add_swept_section: two stations of three corners at least");
+  for (const auto& st : stations)
+    if (st.size() != nc) throw std::invalid_argument("add_swept_section: corner counts differ");
+  const int n = static_cast<int>(stations.size()) - 1;
+  const int c_n = static_cast<int>(nc);
   const int base = static_cast<int>(mesh.vertices.size());
-  // The section's corners (radius, axial offset), in order around it.
-  const std::array<std::pair<double, double>, 4> corner{{{r_in, -0.5 * thickness},
-                                                         {r_out, -0.5 * thickness},
-                                                         {r_out, 0.5 * thickness},
-                                                         {r_in, 0.5 * thickness}}};
-  for (int i = 0; i <= n; ++i) {
-    const double f = turns * static_cast<double>(i) / n;
-    const double a = phase + 2.0 * std::numbers::pi * f;
-    for (const auto& [r, dy] : corner)
-      mesh.vertices.emplace_back(r * std::cos(a), y_start + pitch * f + dy, r * std::sin(a));
-  }
+  for (const auto& st : stations)
+    for (const Vec3& p : st) mesh.vertices.push_back(p);
   const int shell = mesh.shells++;
   const std::size_t first = mesh.triangles.size();
-  auto v = [&](int i, int c) { return base + 4 * i + c; };
+  auto v = [&](int i, int c) { return base + c_n * i + c; };
   auto tri = [&](int a, int b, int c) {
     mesh.triangles.push_back({a, b, c});
     mesh.shell_of_triangle.push_back(shell);
   };
   for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 4; ++c) {
-      const int d = (c + 1) % 4;
-      // Why the upper face (c = 2) takes the other diagonal: a face's quads are twisted by the
-      // pitch, and split along opposite diagonals the two faces bulge apart and thicken the
-      // flight by 13 % (SPEC M4's, 72 chords a turn); along parallel ones they stay t apart.
+    for (int c = 0; c < c_n; ++c) {
+      const int d = (c + 1) % c_n;
+      // Why the third side (c = 2) takes the other diagonal: a twisted sweep's quads (a screw
+      // flight's faces) split along opposite diagonals bulge apart and thicken the flight by
+      // 13 % (SPEC M4's, 72 chords a turn); along parallel ones they stay t apart.
       if (c == 2) {
         tri(v(i, c), v(i + 1, c), v(i, d));
         tri(v(i + 1, c), v(i + 1, d), v(i, d));
@@ -97,10 +90,9 @@ void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickne
         tri(v(i, c), v(i + 1, d), v(i, d));
       }
     }
-  tri(v(0, 0), v(0, 1), v(0, 2));
-  tri(v(0, 0), v(0, 2), v(0, 3));
-  tri(v(n, 0), v(n, 2), v(n, 1));
-  tri(v(n, 0), v(n, 3), v(n, 2));
+  // End caps as fans (the sections are convex).
+  for (int c = 1; c + 1 < c_n; ++c) tri(v(0, 0), v(0, c), v(0, c + 1));
+  for (int c = 1; c + 1 < c_n; ++c) tri(v(n, 0), v(n, c + 1), v(n, c));
   // Why a sign test: the winding above is outward for one handedness of the sweep; the
   // shell's signed volume says which, and a negative one is turned inside out.
   double six_v = 0.0;
@@ -113,6 +105,28 @@ void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickne
   if (six_v < 0.0)
     for (std::size_t t = first; t < mesh.triangles.size(); ++t)
       std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+}
+
+void add_helical_flight(TriMesh& mesh, double r_in, double r_out, double thickness, double pitch,
+                        double turns, double phase, double y_start, int segments_per_turn) {
+  if (!(0.0 <= r_in && r_in < r_out) || !(thickness > 0.0) || !(turns > 0.0) ||
+      segments_per_turn < 3)
+    throw std::invalid_argument("add_helical_flight: bad sizes");
+  const int n = std::max(1, static_cast<int>(std::ceil(turns * segments_per_turn)));
+  // The section's corners (radius, axial offset), in order around it.
+  const std::array<std::pair<double, double>, 4> corner{{{r_in, -0.5 * thickness},
+                                                         {r_out, -0.5 * thickness},
+                                                         {r_out, 0.5 * thickness},
+                                                         {r_in, 0.5 * thickness}}};
+  std::vector<std::vector<Vec3>> stations;
+  for (int i = 0; i <= n; ++i) {
+    const double f = turns * static_cast<double>(i) / n;
+    const double a = phase + 2.0 * std::numbers::pi * f;
+    std::vector<Vec3>& st = stations.emplace_back();
+    for (const auto& [r, dy] : corner)
+      st.emplace_back(r * std::cos(a), y_start + pitch * f + dy, r * std::sin(a));
+  }
+  add_swept_section(mesh, stations);
 }
 
 std::vector<Pt2> regular_polygon(Pt2 centre, double radius, int segments) {

@@ -49,6 +49,11 @@ void add_cavity_prism_y(TriMesh& mesh, const std::vector<Pt2>& polygon, double y
 // Axis-aligned box [x0, x1] x [y0, y1] x [z0, z1] as one closed shell.
 void add_box(TriMesh& mesh, double x0, double x1, double y0, double y1, double z0, double z1);
 
+// A closed shell swept through `stations`: each a convex section's corners in order round
+// it (the same number and order at every station); quads between consecutive stations and
+// the two end sections as caps, turned outward whatever the order's handedness.
+void add_swept_section(TriMesh& mesh, const std::vector<std::vector<Vec3>>& stations);
+
 // A screw flight about the y axis (SPEC M4's conveyor): the rectangle r_in .. r_out by
 // `thickness` along y, swept along a helix of `pitch` (y advance per turn, > 0: right-handed
 // about +y) for `turns` from angle `phase` (rad, from +x towards +z) at y = y_start, as one

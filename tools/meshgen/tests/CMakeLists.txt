@@ -20,7 +20,7 @@ target_link_libraries(meshgen_mesh_test PRIVATE tilth_meshgen_lib)
 meshgen_add_test(meshgen_model_test model_test.cpp m1_machine_test.cpp m4_side_throw_test.cpp)
 target_link_libraries(meshgen_model_test PRIVATE tilth_meshgen_lib urdfdom::urdfdom_model)
 
-meshgen_add_test(meshgen_rigs_test rigs_test.cpp)
+meshgen_add_test(meshgen_rigs_test rigs_test.cpp rotary_rig_test.cpp)
 target_link_libraries(meshgen_rigs_test PRIVATE tilth_meshgen_lib urdfdom::urdfdom_model)
 
 # The committed meshes/ and models/ files must be exactly what the generator writes now.
