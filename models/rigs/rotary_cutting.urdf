@@ -77,6 +77,6 @@
     <child link="carriage"/>
     <origin xyz="0 0 -0.2" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.01" effort="1000000" velocity="1"/>
+    <limit lower="0" upper="0.01" effort="1000000" velocity="100"/>
   </joint>
 </robot>

@@ -4,6 +4,7 @@
 
 #include "dem/bonds/bond_law.h"
 #include "dem/model.h"
+#include "dem/state.h"
 
 namespace tilth::dem::test {
 
@@ -42,6 +43,19 @@ inline Model bond_model(double restitution, double dt) {
   ModelSpec spec = one_material(1.0e6, 0.3, kBondRho, restitution, 0.5, 0.0, dt);
   spec.rolling = RollingModel::kNone;
   return Model(spec);
+}
+
+// Test-only viscous drag c m v (and c I w) on every sphere, added to its force (a hook's
+// after_forces): quasi-static loading of the bonded beams.
+inline void viscous_drag(State& s, double c) {
+  for (std::size_t i = 0; i < s.n; ++i) {
+    s.fx[i] -= c * s.mass[i] * s.vx[i];
+    s.fy[i] -= c * s.mass[i] * s.vy[i];
+    s.fz[i] -= c * s.mass[i] * s.vz[i];
+    s.tx[i] -= c * s.inertia[i] * s.wx[i];
+    s.ty[i] -= c * s.inertia[i] * s.wy[i];
+    s.tz[i] -= c * s.inertia[i] * s.wz[i];
+  }
 }
 
 }  // namespace tilth::dem::test

@@ -97,25 +97,10 @@ std::map<std::string, std::string> generate_rotary_rig() {
   link_xml(o, r.base, "../../" + kRigMeshDir + "rotary_base.stl");
   link_xml(o, r.blade, "../../" + kRigMeshDir + "rotary_blade.stl");
   link_xml(o, r.carriage, "../../" + kRigMeshDir + "rotary_carriage.stl");
-  o << "  <joint name=\"shaft\" type=\"continuous\">\n"
-       "    <parent link=\"base\"/>\n"
-       "    <child link=\"blade\"/>\n"
-       "    <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n"
-       "    <axis xyz=\"0 1 0\"/>\n"
-       "  </joint>\n";
-  // Why effort and velocity: urdfdom requires them; tilth reads only lower and upper.
-  o << "  <joint name=\"feed\" type=\"prismatic\">\n"
-       "    <parent link=\"base\"/>\n"
-       "    <child link=\"carriage\"/>\n"
-       "    <origin xyz=\"0 0 "
-    << num(s.carriage_z * 1e-3)
-    << "\" rpy=\"0 0 0\"/>\n"
-       "    <axis xyz=\"0 0 1\"/>\n"
-       "    <limit lower=\"0\" upper=\""
-    << num(s.feed_travel * 1e-3)
-    << "\" effort=\"1000000\" velocity=\"1\"/>\n"
-       "  </joint>\n"
-       "</robot>\n";
+  joint_xml(o, "shaft", "continuous", "base", "blade", Vec3::Zero(), 0.0, "0 1 0");
+  joint_xml(o, "feed", "prismatic", "base", "carriage", Vec3(0, 0, s.carriage_z * 1e-3), 0.0,
+            "0 0 1", limit_xml(0.0, s.feed_travel * 1e-3));
+  o << "</robot>\n";
   files["models/rigs/rotary_cutting.urdf"] = o.str();
   return files;
 }

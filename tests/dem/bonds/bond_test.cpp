@@ -410,14 +410,7 @@ template <class Fix>
 void settle(const Model& model, State& s, Bonds& bonds, double drag, std::uint64_t steps, Fix fix) {
   StepHooks h;
   h.after_forces = [&](std::uint64_t) {
-    for (std::size_t i = 0; i < s.n; ++i) {
-      s.fx[i] -= drag * s.mass[i] * s.vx[i];
-      s.fy[i] -= drag * s.mass[i] * s.vy[i];
-      s.fz[i] -= drag * s.mass[i] * s.vz[i];
-      s.tx[i] -= drag * s.inertia[i] * s.wx[i];
-      s.ty[i] -= drag * s.inertia[i] * s.wy[i];
-      s.tz[i] -= drag * s.inertia[i] * s.wz[i];
-    }
+    test::viscous_drag(s, drag);
     fix();
   };
   advance_bonded(model, s, bonds, steps, nullptr, h);

@@ -53,18 +53,6 @@ Wrench run(const Model& model, State& s, Bonds& bonds, Clamp& clamp, std::uint64
   return last;
 }
 
-// Test-only viscous drag c m v on every sphere, for quasi-static loading.
-void drag(State& s, double c) {
-  for (std::size_t i = 0; i < s.n; ++i) {
-    s.fx[i] -= c * s.mass[i] * s.vx[i];
-    s.fy[i] -= c * s.mass[i] * s.vy[i];
-    s.fz[i] -= c * s.mass[i] * s.vz[i];
-    s.tx[i] -= c * s.inertia[i] * s.wx[i];
-    s.ty[i] -= c * s.inertia[i] * s.wy[i];
-    s.tz[i] -= c * s.inertia[i] * s.wz[i];
-  }
-}
-
 TEST(Clamp, HeldRowIsACantileverAndTheClampCarriesTheTipLoadAndItsMoment) {
   const BondParams p = test::bond_params();
   const Model model = test::bond_model(0.5, kDt);
@@ -89,7 +77,7 @@ TEST(Clamp, HeldRowIsACantileverAndTheClampCarriesTheTipLoadAndItsMoment) {
   const Wrench r = run(
       model, s, bonds, clamp, 60000, [&](double) { return fixed; },
       [&] {
-        drag(s, 2 * w1);
+        test::viscous_drag(s, 2 * w1);
         s.fz[idx(s, static_cast<std::uint32_t>(n))] -= load;
       });
   const std::size_t tip = idx(s, static_cast<std::uint32_t>(n)), root = idx(s, 0);
@@ -127,7 +115,8 @@ TEST(Clamp, HangingChainsClampCarriesItsWholeWeight) {
   double total = 0.0;
   for (std::size_t i = 0; i < s.n; ++i) total += s.mass[i];
   const Wrench r = run(
-      model, s, bonds, clamp, 20000, [&](double) { return fixed; }, [&] { drag(s, 2e4); });
+      model, s, bonds, clamp, 20000, [&](double) { return fixed; },
+      [&] { test::viscous_drag(s, 2e4); });
   // The held sphere's own weight too: the clamp holds it up.
   EXPECT_NEAR(r.force.z(), -9.81 * total, 1e-6 * 9.81 * total);
   EXPECT_NEAR(r.force.x(), 0.0, 1e-9 * 9.81 * total);
