@@ -246,6 +246,15 @@ void print_cost(const model::Model& m, std::unique_ptr<dem::State> bed) {
   sim.advance(static_cast<double>(probe) * m.base_dt());
   double per_step = seconds_since(t0) / static_cast<double>(std::max(1L, probe));
   if (sim.has_bed()) bytes = std::max(bytes, sim.bed().bytes());
+  if (const couple::Clamps* c = sim.clamps())
+    for (std::size_t i = 0; i < c->count(); ++i) {
+      const int link = m.clamp_links[i];
+      fmt::print("clamp     {} holds {} particles ({:.4g} g), {}\n", m.scene.bed->clamps[i].name,
+                 c->clamp(i).size(), c->clamp(i).mass() * 1e3,
+                 link < 0 ? std::string("fixed in space")
+                          : fmt::format("on link '{}'",
+                                        m.machine.links[static_cast<std::size_t>(link)].name));
+    }
   if (const dem::Bonds* b = sim.bonds())
     fmt::print("bonds     {} formed ({:.1f} per particle), {:.1f} MB\n", b->size() + b->broken,
                2.0 * static_cast<double>(b->size() + b->broken) /
