@@ -31,6 +31,11 @@ struct BendingRig {
 
 BendingRig build_bending_rig(const BendingRigSizes& s = {});
 
+struct RotaryRigSizes;
+// The bending test's nose replaced by the 245 rotary blade's side edge (SPEC M3): the
+// blade's section across its edge, edge down at z = 0, along y over the rig's width.
+TriMesh blade_edge_nose(const BendingRigSizes& s, const RotaryRigSizes& blade);
+
 // The generated files (STL and URDF), by path relative to the repository root.
 std::map<std::string, std::string> generate_bending_rig();
 

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bending_rig.h"
 #include "rotary_rig.h"
 
 namespace tilth::meshgen {
@@ -58,6 +59,32 @@ TEST(RotaryRig, SideEdgeIsWhereTheSizesPutIt) {
   for (const Vec3& v : r.blade.mesh.vertices)
     if (std::hypot(v.x(), v.z()) > s.flange_r + 1.0) y_max = std::max(y_max, v.y());
   EXPECT_NEAR(y_max, 0.5 * s.thick, 1e-12);
+}
+
+// The bending test's nose replaced by the 245 blade's side edge: its edge the lowest line
+// (z = 0 of the nose frame, 0.5 mm across), ground at 36 deg included, closed.
+TEST(RotaryRig, BladeEdgeNoseIsTheSideEdgesSection) {
+  const BendingRigSizes s;
+  const RotaryRigSizes b;
+  const TriMesh m = blade_edge_nose(s, b);
+  std::string why;
+  EXPECT_TRUE(shells_closed(m, &why)) << why;
+  double z_min = 1e9, x_lo = 1e9, x_hi = -1e9;
+  for (const Vec3& v : m.vertices) z_min = std::min(z_min, v.z());
+  for (const Vec3& v : m.vertices)
+    if (v.z() == z_min) {
+      x_lo = std::min(x_lo, v.x());
+      x_hi = std::max(x_hi, v.x());
+    }
+  EXPECT_EQ(z_min, 0.0);
+  EXPECT_DOUBLE_EQ(x_hi - x_lo, b.edge);
+  // The bevel's face from the edge's corner to the plate's, measured on the vertices.
+  double x_plate = 0.0;
+  for (const Vec3& v : m.vertices)
+    if (std::abs(v.z() - b.bevel) < 1e-12) x_plate = std::max(x_plate, v.x());
+  EXPECT_DOUBLE_EQ(2.0 * x_plate, b.thick);
+  const double included = 2.0 * std::atan((x_plate - x_hi) / b.bevel) / kDeg;
+  EXPECT_NEAR(included, 36.0, 0.1) << "18 deg a side";
 }
 
 TEST(RotaryRig, UrdfHasTheShaftAndTheFeed) {
