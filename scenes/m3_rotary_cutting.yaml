@@ -12,16 +12,18 @@
 # carriage's feed force (feed.force).
 # Model only what the scene needs (docs/models/m3_straw.md, "Rotary cutting"):
 # - the cam's approach is not simulated: the straws start where it leaves them, at rest,
-#   and the blade at its steady speed (its drive holds it from t = 0), its side edge
-#   12 deg (at r = 165 mm) behind the straws' bottom line; the carriage's drive holds it
-#   still and logs what the straws push it with.
-# - the run ends when the blade has turned 45 deg: its 50 mm side part past all five straws.
+#   and the blade at its steady speed (its drive holds it from t = 0), its side edge at
+#   r = 165 mm 20 deg behind the lowest line under the shaft (it turns 8, 13 and 18 deg
+#   before the first straw at 150, 165 and 180 mm); the carriage's drive holds it still
+#   and logs what the straws push it with.
+# - the run ends when the blade has turned 55 deg: its 50 mm side part past all five straws
+#   at 180 mm.
 # - the blade's bent (transverse) tip and the rig's frame are left out: the straws reach
 #   r = 184 mm at most, the tip starts beyond 200 mm.
 # With SPEC's calibrated set the straw cannot be cut (docs/models/m3_straw.md, "Rotary
 # cutting"): a bond breaks only at 18 mm of stretch, a straw-steel contact carries 0.6 N
 # before the blade's edge presses a sphere through its surface, and the run stops there
-# (exit 3 at t = 5.05 ms, 300 r/min and 165 mm, no bond broken). The scenes check expects it:
+# (exit 3 at t = 9.49 ms, 300 r/min and 165 mm, no bond broken). The scenes check expects it:
 # check_scenes: expect exit 3 (SPEC M3's bond set cannot break under a blade: a sphere is pressed through it)
 tilth: 1
 name: m3_rotary_cutting
@@ -35,7 +37,7 @@ param_limits:
   depth: {min: 100 mm, max: 200 mm}     # the straws inside the side part (80 to 245 mm)
 
 time:
-  end: 45 deg / $speed
+  end: 55 deg / $speed
   coupling: 20               # Bullet every 20 DEM steps (mbd_dt 1e-5 s), as the bending rig
 
 bed:

@@ -3,7 +3,7 @@
      Rotary cutting rig (SPEC M3): continuous 'shaft' along +y through the origin of
      the root 'base'; on it 'blade', a rotary blade of 245 mm rotary radius whose side part
      (80 to 245 mm, 50 mm wide, 7 mm plate ground to a 0.5 mm edge) lies in y = 0; a positive
-     speed moves its lowest point towards -x. At zero its side edge at r = 165 mm lies 12 deg
+     speed moves its lowest point towards -x. At zero its side edge at r = 165 mm lies 20 deg
      behind the lowest line (towards +x). Prismatic 'feed', axis (0 0 1), origin z = -0.2 m,
      moves 'carriage' up by up to 0.01 m (the cam's lift): clamp the straws to it.
      Couple link 'blade' to the bed. Meshes in millimetres (scale 0.001), steel
@@ -30,9 +30,9 @@
   </link>
   <link name="blade">
     <inertial>
-      <origin xyz="0.00864037778138 0.0207893654267 -0.0187597035944" rpy="0 0 0"/>
+      <origin xyz="0.0111671363411 0.0207893654267 -0.0173746272792" rpy="0 0 0"/>
       <mass value="3.17198700632"/>
-      <inertia ixx="0.0121457733969" ixy="0.000569762261722" ixz="0.00396608690935" iyy="0.0161033573194" iyz="-0.00123706348815" izz="0.00677948600554"/>
+      <inertia ixx="0.010948631252" ixy="0.000736383336288" ixz="0.00455202206228" iyy="0.0161033573194" iyz="-0.00114572889055" izz="0.0079766281505"/>
     </inertial>
     <visual>
       <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -21,7 +21,7 @@ struct RotaryRigSizes {
   double bevel = 10.0;         // mm, from the edge to the plate's full thickness
   double slip_deg = 40.0;      // deg, the side edge's angle to the radius at r_ref
   double r_ref = 165.0;        // mm, where slip_deg holds and the start angle is taken
-  double start_deg = 12.0;     // deg, the edge at r_ref behind the bottom line at zero
+  double start_deg = 20.0;     // deg, the edge at r_ref behind the bottom line at zero
   double flange_r = 85.0;      // mm, the flange disc the blade is bolted to
   double flange_thick = 8.0;   // mm
   double hub_r = 30.0;         // mm, the shaft's hub
