@@ -118,8 +118,6 @@ LiquidModelSpec read_liquid(Reader r) {
   return l;
 }
 
-}  // namespace
-
 ClampSpec read_clamp(const std::string& name, Reader r) {
   ClampSpec c;
   c.name = name;
@@ -137,6 +135,8 @@ ClampSpec read_clamp(const std::string& name, Reader r) {
   r.finish();
   return c;
 }
+
+}  // namespace
 
 BedSpec read_bed(Reader r, const std::string& scene_folder) {
   BedSpec b;
