@@ -15,7 +15,7 @@ model::Model api::compile_scene(const std::string& path,
                                 const std::vector<scene::Override>& overrides) {
   scene::Document doc = scene::Document::load(path, overrides);
   model::Model m = model::compile(scene::parse_scene(doc));
-  couple::check_steady_signals(m);
+  couple::check_signal_names(m);
   return m;
 }
 

@@ -59,26 +59,27 @@ std::vector<std::string> log_columns(const model::Model& model) {
   return c;
 }
 
-void check_steady_signals(const model::Model& model) {
+namespace {
+
+// A signal named in the scene (`what` says where) must be a column of the log, not "t".
+void refuse_unknown_signal(const std::vector<std::string>& columns, const std::string& name,
+                           const SourceLocation& where, const std::string& what) {
+  if (name != "t" && std::find(columns.begin(), columns.end(), name) != columns.end()) return;
+  std::string known;
+  for (std::size_t k = 1; k < columns.size(); ++k) known += (k > 1 ? ", " : "") + columns[k];
+  throw InputError(where, fmt::format("{}: '{}' is not a signal of this run's log; it has {}", what,
+                                      name, known));
+}
+
+}  // namespace
+
+void check_signal_names(const model::Model& model) {
   const std::vector<std::string> columns = log_columns(model);
-  for (const scene::PeakSpec& p : model.scene.metrics.peaks) {
-    if (std::find(columns.begin() + 1, columns.end(), p.signal) != columns.end()) continue;
-    std::string known;
-    for (std::size_t k = 1; k < columns.size(); ++k) known += (k > 1 ? ", " : "") + columns[k];
-    throw InputError(p.signal_where, fmt::format("metrics.peaks.{}: '{}' is not a signal of "
-                                                 "this run's log; it has {}",
-                                                 p.name, p.signal, known));
-  }
-  const auto& chosen = model.scene.output.steady_signals;
-  if (!chosen) return;
-  for (const auto& [name, where] : *chosen) {
-    if (name != "t" && std::find(columns.begin(), columns.end(), name) != columns.end()) continue;
-    std::string known;
-    for (std::size_t k = 1; k < columns.size(); ++k) known += (k > 1 ? ", " : "") + columns[k];
-    throw InputError(where, fmt::format("output.steady.signals: '{}' is not a signal of this "
-                                        "run's log; it has {}",
-                                        name, known));
-  }
+  for (const scene::PeakSpec& p : model.scene.metrics.peaks)
+    refuse_unknown_signal(columns, p.signal, p.signal_where, "metrics.peaks." + p.name);
+  if (const auto& chosen = model.scene.output.steady_signals)
+    for (const auto& [name, where] : *chosen)
+      refuse_unknown_signal(columns, name, where, "output.steady.signals");
 }
 
 }  // namespace tilth::couple

@@ -13,8 +13,8 @@ namespace tilth::couple {
 // the rollers, the bed, the liquid, the bonds and the sources (docs/scene-format.md, log.csv).
 std::vector<std::string> log_columns(const model::Model& model);
 
-// output.steady.signals must name columns of the log: throws InputError at the first that
-// does not.
-void check_steady_signals(const model::Model& model);
+// output.steady.signals and metrics.peaks must name columns of the log: throws InputError
+// at the first that does not.
+void check_signal_names(const model::Model& model);
 
 }  // namespace tilth::couple

@@ -42,6 +42,15 @@ int link_or_fail(const Machine& m, const std::string& name, const SourceLocation
   return l;
 }
 
+// The link a bed part moves with, -1 when `name` is empty (fixed in space); `no_machine` is
+// the message when one is named and the scene has no machine.
+int link_or_fixed(const Model& m, const std::string& name, const SourceLocation& where,
+                  const std::string& no_machine) {
+  if (name.empty()) return -1;
+  if (!m.has_machine()) throw InputError(where, no_machine);
+  return link_or_fail(m.machine, name, where);
+}
+
 // Angular joints take angular quantities, prismatic joints linear ones.
 void check_kind(const Joint& j, const Quantity& q, Dimension angular, Dimension linear,
                 const char* what, const SourceLocation& where) {
@@ -320,31 +329,18 @@ Model compile(const scene::SceneSpec& s) {
     m.roller_links.push_back(l);
   }
   if (m.bed) {
-    for (const scene::SourceSpec& src : s.bed->sources) {
-      if (src.link.empty()) {
-        m.stream_links.push_back(-1);
-        continue;
-      }
-      if (!m.has_machine())
-        throw InputError(src.link_where,
-                         fmt::format("bed.sources.{}.link: the stream moves with a machine link, "
-                                     "and this scene has no machine",
-                                     src.name));
-      m.stream_links.push_back(link_or_fail(m.machine, src.link, src.link_where));
-    }
-    for (const scene::ClampSpec& c : s.bed->clamps) {
-      if (c.link.empty()) {
-        m.clamp_links.push_back(-1);
-        continue;
-      }
-      if (!m.has_machine())
-        throw InputError(c.link_where,
-                         fmt::format("bed.clamps.{}.link: the clamp is held by a machine link, "
-                                     "and this scene has no machine (leave link out to fix it "
-                                     "in space)",
-                                     c.name));
-      m.clamp_links.push_back(link_or_fail(m.machine, c.link, c.link_where));
-    }
+    for (const scene::SourceSpec& src : s.bed->sources)
+      m.stream_links.push_back(link_or_fixed(
+          m, src.link, src.link_where,
+          fmt::format("bed.sources.{}.link: the stream moves with a machine link, and this "
+                      "scene has no machine",
+                      src.name)));
+    for (const scene::ClampSpec& c : s.bed->clamps)
+      m.clamp_links.push_back(link_or_fixed(
+          m, c.link, c.link_where,
+          fmt::format("bed.clamps.{}.link: the clamp is held by a machine link, and this scene "
+                      "has no machine (leave link out to fix it in space)",
+                      c.name)));
   }
   if (m.bed && m.has_machine()) {
     for (const scene::NozzleSpec& nz : s.machine->nozzles) {

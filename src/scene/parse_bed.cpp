@@ -44,6 +44,14 @@ PairSpec read_pair(const std::string& name, Reader r) {
   return p;
 }
 
+// A box {lo, hi} (m), hi above lo in every axis.
+std::array<Vec3, 2> read_box(Reader r) {
+  const Vec3 lo = r.vec3("lo", dim::kLength), hi = r.vec3("hi", dim::kLength);
+  if ((hi.array() <= lo.array()).any()) r.fail("hi", "must be above lo in x, y and z");
+  r.finish();
+  return {lo, hi};
+}
+
 FillSpec read_fill(Reader r, double bin_height) {
   FillSpec f;
   f.material = r.string("material");
@@ -53,12 +61,7 @@ FillSpec read_fill(Reader r, double bin_height) {
       r.quantity_or("radius_spread", dim::kNone, f.radius_spread, Range::between(0.0, 0.5));
   if (r.has("region") && r.has("height")) r.fail("height", "give region: or height:, not both");
   f.height = r.quantity_or("height", dim::kLength, bin_height, Range::positive());
-  if (auto reg = r.optional_map("region")) {
-    Vec3 lo = reg->vec3("lo", dim::kLength), hi = reg->vec3("hi", dim::kLength);
-    if ((hi.array() <= lo.array()).any()) reg->fail("hi", "must be above lo in x, y and z");
-    reg->finish();
-    f.region = std::array<Vec3, 2>{lo, hi};
-  }
+  if (auto reg = r.optional_map("region")) f.region = read_box(*reg);
   f.pitch_factor =
       r.quantity_or("pitch_factor", dim::kNone, f.pitch_factor, Range::between(2.0, 10.0));
   f.jitter = r.quantity_or("jitter", dim::kNone, f.jitter, Range::between(0.0, 0.2));
@@ -122,12 +125,8 @@ ClampSpec read_clamp(const std::string& name, Reader r) {
   ClampSpec c;
   c.name = name;
   c.where = r.where();
-  Reader reg = r.map("region");
+  c.region = read_box(r.map("region"));
   c.region_where = r.where("region");
-  const Vec3 lo = reg.vec3("lo", dim::kLength), hi = reg.vec3("hi", dim::kLength);
-  if ((hi.array() <= lo.array()).any()) reg.fail("hi", "must be above lo in x, y and z");
-  reg.finish();
-  c.region = {lo, hi};
   if (r.has("link")) {
     c.link = r.string("link");
     c.link_where = r.where("link");

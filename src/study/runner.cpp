@@ -319,7 +319,7 @@ void validate_against_scene(const StudyFile& s, const std::vector<Run>& runs) {
   for (const Run& r : runs) {
     try {
       model::Model m = compile_run(s, r);
-      couple::check_steady_signals(m);
+      couple::check_signal_names(m);
       if (r.index == 0) {
         columns = couple::log_columns(m);
         metrics = metric_values(m.scene.metrics);

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "bending_rig.h"
-#include "rotary_rig.h"
 #include "m1_machine.h"
 #include "m1_model.h"
 #include "m4_side_throw.h"
+#include "rotary_rig.h"
 #include "test_rigs.h"
 
 int main(int argc, char** argv) {
