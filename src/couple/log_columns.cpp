@@ -55,6 +55,8 @@ std::vector<std::string> log_columns(const model::Model& model) {
     // metrics.throwing: the landed stalk taken out of the bed so far (couple/landing.h).
     if (model.scene.metrics.throwing)
       for (const char* l : {"landed.count", "landed.mass"}) c.emplace_back(l);
+    for (const scene::RegionSpec& g : model.scene.output.regions)
+      c.push_back("region." + g.name + ".mass");
   }
   return c;
 }

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "couple/bed_source.h"
 #include "couple/log_columns.h"
+#include "couple/region_mass.h"
 #include "dem/bed/bed.h"
 #include "dem/bonds/bond_timestep.h"
 #include "dem/liquid/liquid.h"
@@ -285,6 +286,13 @@ std::vector<double> Simulation::sample() const {
       }
     if (sources_) sources_->sample(v);
     if (landing_) landing_->sample(v);
+    for (std::size_t i = 0; i < model_.region_links.size(); ++i) {
+      const scene::RegionSpec& g = model_.scene.output.regions[i];
+      const int link = model_.region_links[i];
+      const Iso3 to_box =
+          link >= 0 && mbd_ ? mbd_->link_state(link).pose.inverse() : Iso3::Identity();
+      v.push_back(mass_in_box(*bed_, to_box, dem::Box{g.box[0], g.box[1]}));
+    }
   }
   return v;
 }

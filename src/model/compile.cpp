@@ -328,6 +328,12 @@ Model compile(const scene::SceneSpec& s) {
           fmt::format("link '{}' does not turn on a revolute joint: it cannot roll", r.link));
     m.roller_links.push_back(l);
   }
+  for (const scene::RegionSpec& g : s.output.regions)
+    m.region_links.push_back(link_or_fixed(
+        m, g.link, g.link_where,
+        fmt::format("output.regions.{}.link: the box is carried by a machine link, and this "
+                    "scene has no machine (leave link out to fix it in space)",
+                    g.name)));
   if (m.bed) {
     for (const scene::SourceSpec& src : s.bed->sources)
       m.stream_links.push_back(link_or_fixed(

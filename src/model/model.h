@@ -88,6 +88,7 @@ struct Model {
   // Per bed.clamps entry: the machine link that holds it, -1 for a clamp fixed in space.
   std::vector<int> clamp_links;
   std::vector<int> roller_links;  // URDF link of each scene output.rollers entry
+  std::vector<int> region_links;  // link carrying each output.regions box, -1: fixed in space
 
   bool has_machine() const { return scene.machine.has_value(); }
   long mbd_steps() const;

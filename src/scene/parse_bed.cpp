@@ -44,14 +44,6 @@ PairSpec read_pair(const std::string& name, Reader r) {
   return p;
 }
 
-// A box {lo, hi} (m), hi above lo in every axis.
-std::array<Vec3, 2> read_box(Reader r) {
-  const Vec3 lo = r.vec3("lo", dim::kLength), hi = r.vec3("hi", dim::kLength);
-  if ((hi.array() <= lo.array()).any()) r.fail("hi", "must be above lo in x, y and z");
-  r.finish();
-  return {lo, hi};
-}
-
 FillSpec read_fill(Reader r, double bin_height) {
   FillSpec f;
   f.material = r.string("material");
@@ -136,6 +128,13 @@ ClampSpec read_clamp(const std::string& name, Reader r) {
 }
 
 }  // namespace
+
+std::array<Vec3, 2> read_box(Reader r) {
+  const Vec3 lo = r.vec3("lo", dim::kLength), hi = r.vec3("hi", dim::kLength);
+  if ((hi.array() <= lo.array()).any()) r.fail("hi", "must be above lo in x, y and z");
+  r.finish();
+  return {lo, hi};
+}
 
 BedSpec read_bed(Reader r, const std::string& scene_folder) {
   BedSpec b;

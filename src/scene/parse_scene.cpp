@@ -240,6 +240,19 @@ SceneSpec parse_scene(const Document& doc) {
         {name, rr.where(), rr.quantity("radius", dim::kLength, Range::positive())});
     rr.finish();
   }
+  for (auto& [name, rr] : out.named_maps("regions")) {
+    if (!s.bed)
+      throw InputError(rr.where(),
+                       "output.regions weigh the bed's particles: the scene needs "
+                       "a bed: section");
+    RegionSpec g{name, rr.where(), read_box(rr.map("box")), "", {}};
+    if (rr.has("link")) {
+      g.link = rr.string("link");
+      g.link_where = rr.where("link");
+    }
+    rr.finish();
+    s.output.regions.push_back(std::move(g));
+  }
   s.output.stats_from = out.quantity_or("stats_from", dim::kTime, 0.0, Range::non_negative());
   // A shortened run (--end) may stop before the steady part: it runs, and says so.
   if (s.output.stats_from >= s.time.end && !s.time.end_overridden)

@@ -188,8 +188,19 @@ struct RollerSpec {
   double radius = 0.0;  // m, rolling radius about the link's joint axis
 };
 
+// A box whose particles' mass is logged (`region.NAME.mass`), fixed in space or carried by
+// a machine link (its coordinates then in the link's frame).
+struct RegionSpec {
+  std::string name;
+  SourceLocation where;
+  std::array<Vec3, 2> box{};  // m, lo and hi
+  std::string link;           // "" = fixed in space
+  SourceLocation link_where;
+};
+
 struct OutputSpec {
   std::vector<RollerSpec> rollers;
+  std::vector<RegionSpec> regions;
   double snapshot_every = 0.0;  // s; > 0: DIR/snapshots/NNNNNN.tbed of the bed at this interval
   double log_every = 0.01;      // s
   SourceLocation log_every_where;
