@@ -36,7 +36,7 @@ params:
   stalk_modulus: 6.9e7 Pa     # SPEC M4's 0.69 GPa / 10 (see above)
   # The frame's origin is the conveyor axis at the middle of the working width, 650 mm up.
   machine_y: 1.05 m
-  wheel_y: $machine_y + 1.225 m    # the wheel's axis (models/m4_side_throw/m4_side_throw.urdf)
+  wheel_y: $machine_y + 1.19 m    # the wheel's axis (models/m4_side_throw/m4_side_throw.urdf)
 
 param_limits:
   blades: {min: 2, max: 4}    # SPEC M4: 2-4 rubber blades
@@ -95,7 +95,7 @@ bed:
       link: frame
       template: stalk
       place: centres          # SPEC's factory is shallower than the stalk is long
-      region: {lo: [0.24 m, -0.85 m, 0.12 m], hi: [0.34 m, -0.55 m, 0.22 m]}
+      region: {lo: [0.22 m, -0.85 m, 0.18 m], hi: [0.32 m, -0.55 m, 0.28 m]}
       velocity: [-4.33 m/s, 0, -2.5 m/s]
       mass_rate: $factory_rate
       seed: $seed * 3 + 1
@@ -103,7 +103,7 @@ bed:
       link: frame
       template: stalk
       place: centres          # SPEC's factory is shallower than the stalk is long
-      region: {lo: [0.24 m, -0.15 m, 0.12 m], hi: [0.34 m, 0.15 m, 0.22 m]}
+      region: {lo: [0.22 m, -0.15 m, 0.18 m], hi: [0.32 m, 0.15 m, 0.28 m]}
       velocity: [-4.33 m/s, 0, -2.5 m/s]
       mass_rate: $factory_rate
       seed: $seed * 3 + 2
@@ -111,7 +111,7 @@ bed:
       link: frame
       template: stalk
       place: centres          # SPEC's factory is shallower than the stalk is long
-      region: {lo: [0.24 m, 0.55 m, 0.12 m], hi: [0.34 m, 0.85 m, 0.22 m]}
+      region: {lo: [0.22 m, 0.55 m, 0.18 m], hi: [0.32 m, 0.85 m, 0.28 m]}
       velocity: [-4.33 m/s, 0, -2.5 m/s]
       mass_rate: $factory_rate
       seed: $seed * 3 + 3
@@ -146,6 +146,12 @@ metrics:
 
 output:
   log_every: 10 ms
+  # The machine's hold-up, in the frame's coordinates: the trough with its housing over the
+  # feed length, and the outlet with its duct. What the factories made less these two is
+  # what has left the machine (docs/models/m4_side_throw.md, "Conveyor throughput").
+  regions:
+    trough: {box: {lo: [-0.18 m, -1.06 m, -0.18 m], hi: [0.43 m, 1.05 m, 0.41 m]}, link: frame}
+    outlet: {box: {lo: [-0.18 m, 1.05 m, -0.30 m], hi: [0.43 m, 1.34 m, 0.41 m]}, link: frame}
   stats_from: 1.2 s           # the throw steady (docs/models/m4_side_throw.md)
   frames:
     every: 0.25 s

@@ -66,7 +66,10 @@ TriMesh trough_mesh(const M4Layout& lay, double y_lo, double y_hi, double out_y0
   // The housing in front (where the rotor's throw comes from) and the cover: a closed box
   // over the trough, so that stalk the flights fling (their tips run at 13 m/s) stays in.
   const double t = lay.wall_t, front = lay.housing_front, top = lay.back_wall_top;
-  add_box(m, ri, front, y_lo, y_hi, -t, 0.0);            // the housing's floor
+  // The housing's floor: a chute from the U's front lip up to the front wall, so stalk that
+  // falls on it slides back into the flights.
+  const double rise = (front - ri) * std::tan(lay.housing_floor_slope_deg * kPi / 180.0);
+  add_prism_y(m, ccw({{ri, -t}, {front, rise - t}, {front, rise}, {ri, 0.0}}), y_lo, y_hi);
   add_box(m, front, front + t, y_lo, y_hi, -t, top);     // its front wall
   add_box(m, -ro, front + t, y_lo, y_hi, top, top + t);  // the cover
   for (double y0 : {y_lo - t, y_hi})
@@ -86,8 +89,8 @@ M4Machine build_m4_machine(const M4Layout& lay) {
   const double ri = lay.screw_d / 2 + lay.clearance;
 
   TriMesh frame = trough_mesh(lay, y_lo, y_hi, m.outlet_y0);
-  // The funnel under the outlet: its x walls lean in to +/- funnel_half_x above the blades;
-  // its y walls close the ends (each a trapezoid in x-z, thin along y).
+  // The duct under the outlet: its x walls go to +/- funnel_half_x above the blades; its y
+  // walls close the ends (each a trapezoid in x-z, thin along y).
   const double disc_top = lay.disc_height - lay.axis_height;  // mm, in the frame
   const double bottom = disc_top + lay.blade_h + lay.funnel_gap;
   const double ro = ri + lay.wall_t, t = lay.wall_t, fx = lay.funnel_half_x;
@@ -100,16 +103,17 @@ M4Machine build_m4_machine(const M4Layout& lay) {
                      {side * (fx + t), bottom},
                      {side * fx, bottom}}),
                 m.outlet_y0, m.outlet_y1);
-  // The y walls lean in too, to +/- funnel_half_x about the wheel's axis: built as x walls
+  // The y walls, to +/- funnel_half_y about the wheel's axis: built as x walls
   // (along y, section in x-z) and turned a quarter about z.
   const double yc = 0.5 * (m.outlet_y0 + m.outlet_y1), hy = 0.5 * (m.outlet_y1 - m.outlet_y0);
+  const double fy = lay.funnel_half_y;
   TriMesh ends;
   for (double side : {-1.0, 1.0})
     add_prism_y(ends,
                 ccw({{side * hy, -ro},
                      {side * (hy + t), -ro},
-                     {side * (fx + t), bottom},
-                     {side * fx, bottom}}),
+                     {side * (fy + t), bottom},
+                     {side * fy, bottom}}),
                 -ex - t, ex + t);
   // (x, y, z) -> (-y, x, z) + (0, yc, 0): a proper turn, the section's x becomes y.
   for (Vec3& v : ends.vertices) v = Vec3(-v.y(), v.x() + yc, v.z());

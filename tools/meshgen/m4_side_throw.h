@@ -24,11 +24,16 @@ struct M4Layout {
   double wall_t = 4.0;           // assumed: 4 mm steel trough
   double back_wall_top = 400.0;  // assumed: the trough's rear wall and cover, above the axis
   double housing_front = 420.0;  // assumed: the rotor housing's front wall, ahead of the axis
+  // Assumed: the housing's floor slopes down into the trough, steeper than stalk on steel
+  // stays put (atan 0.45 = 24.2 deg). A level floor at the axis' height (runs A to D) held
+  // 1.75 kg of the 3.8 kg in the machine at 2.5 s, out of the flights' reach.
+  double housing_floor_slope_deg = 30.0;
   // Assumed: the outlet, the trough's bottom open full width, all of it past the flights'
   // end (over two stalk lengths, so that no stalk is pinned between them and the end
   // wall). With the flights 155 mm into it they flung the stalk over the outlet up to the
   // cover, and a stalk jammed at their end went to 77 m/s (run C, t = 2.99 s).
-  double outlet_len = 350.0;
+  // Over two stalk lengths (2 x 126 mm) and the disc's diameter.
+  double outlet_len = 280.0;
   double screw_into_outlet = 0.0;  // the flights end where the outlet begins
   double axis_height = 650.0;      // assumed: conveyor axis above the ground
   double disc_d = 280.0;           // SPEC M4
@@ -37,8 +42,14 @@ struct M4Layout {
   double blade_r_in = 30.0;        // assumed: the blade from the hub ...
   double blade_h = 80.0;           // assumed: ... 80 mm tall ...
   double blade_t = 10.0;           // assumed: ... 10 mm thick rubber
-  double funnel_half_x = 100.0;    // the funnel under the outlet narrows to +/- this in x ...
-  double funnel_gap = 30.0;        // ... and ends this far above the blades
+  // Assumed: the duct under the outlet ends +/- these about the wheel's axis (x, y) and
+  // funnel_gap above the blades. A funnel narrowing to 200 x 200 mm (runs A to E) held
+  // 0.9 kg of stalk bridged across its mouth at 1.73 s (run E): 126 mm rods arch over an
+  // opening of less than two lengths. Now its walls are upright (the U's 45 deg edges are
+  // 121 mm either side of the axis).
+  double funnel_half_x = 121.0;
+  double funnel_half_y = 140.0;
+  double funnel_gap = 30.0;
   double rubber_density = 1200.0;  // kg/m^3, assumed
   int segments = 72;
 };
