@@ -150,8 +150,9 @@ void print_bed(const model::BedModel& b) {
                src.templ.empty() ? fmt::format("'{}' r = {:g} mm (sd {:g} mm)", src.material,
                                                src.radius * 1e3, src.radius_sd * 1e3)
                                  : fmt::format("clumps '{}'", src.templ),
-               src.rate > 0.0 ? fmt::format("{:g} per s", src.rate)
-                              : fmt::format("{:g} kg/s", src.mass_rate),
+               src.rate > 0.0        ? fmt::format("{:g} per s", src.rate)
+               : src.mass_rate > 0.0 ? fmt::format("{:g} kg/s", src.mass_rate)
+                                     : std::string("off (rate 0)"),
                src.start, src.link.empty() ? "" : ", moving with link '" + src.link + "'");
   for (const dem::ClumpTemplate& t : b.dem->templates())
     fmt::print(

@@ -38,8 +38,11 @@ SourceSpec read_source(const std::string& name, Reader r) {
   reg.finish();
   if (r.has("rate") == r.has("mass_rate"))
     r.fail("rate", "give rate: (particles per second, e.g. 418 Hz) or mass_rate:, not both");
-  if (r.has("rate")) s.rate = r.quantity("rate", dim::kFrequency, Range::positive());
-  if (r.has("mass_rate")) s.mass_rate = r.quantity("mass_rate", dim::kMassFlow, Range::positive());
+  // 0 switches the source off (a scene parameter can: M4's factories when the wheel is fed
+  // from its duct alone).
+  if (r.has("rate")) s.rate = r.quantity("rate", dim::kFrequency, Range::non_negative());
+  if (r.has("mass_rate"))
+    s.mass_rate = r.quantity("mass_rate", dim::kMassFlow, Range::non_negative());
   s.start = r.quantity_or("start", dim::kTime, 0.0, Range::non_negative());
   if (r.has("duration")) s.duration = r.quantity("duration", dim::kTime, Range::positive());
   s.velocity = r.vec3_or("velocity", dim::kVelocity, Vec3::Zero());

@@ -100,8 +100,9 @@ bool count_window_open(int count, int counts, int from, int to) {
 
 Stream::Stream(const Model& model, const StreamSpec& spec)
     : model_(&model), spec_(spec), rng_{spec.seed ^ 0x5EED'F00DULL} {
-  if ((spec.rate > 0.0) == (spec.mass_rate > 0.0))
-    throw InputError({}, "dem: stream: give a rate or a mass_rate (> 0), not both");
+  // Both 0: a stream switched off, which makes nothing.
+  if (spec.rate < 0.0 || spec.mass_rate < 0.0 || (spec.rate > 0.0 && spec.mass_rate > 0.0))
+    throw InputError({}, "dem: stream: give a rate or a mass_rate (>= 0), not both");
   const Vec3 room = spec.region.hi - spec.region.lo;
   if (spec.templ >= 0) {
     if (static_cast<std::size_t>(spec.templ) >= model.templates().size())

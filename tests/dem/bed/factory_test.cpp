@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/error.h"
 #include "dem/bed/factory.h"
 #include "dem/clumps/clump_motion.h"
 #include "dem/step.h"
@@ -25,6 +26,32 @@ ModelSpec source_spec(double dt) {
   s.dt = dt;
   s.domain = {Vec3(-5, -5, -50), Vec3(5, 5, 5)};
   return s;
+}
+
+// A rate of 0 switches a stream off (a scene parameter can); a negative rate, or both a
+// count and a mass rate, are refused.
+TEST(Factory, StreamAtRateZeroMakesNothingAndBadRatesAreRefused) {
+  const Model model(source_spec(1e-4));
+  StreamSpec fs;
+  fs.material = 0;
+  fs.size = {1.85e-3, 0.0};
+  fs.region = {Vec3(0, 0, 0), Vec3(0.3, 0.1, 0.1)};
+  Stream off(model, fs);
+  State s;
+  for (int k = 0; k < 100; ++k) {
+    EXPECT_EQ(off.emit(s), 0u);
+    step(model, s);
+  }
+  EXPECT_EQ(s.n, 0u);
+  EXPECT_EQ(off.tally().made, 0u);
+  EXPECT_EQ(off.tally().blocked, 0u) << "off is not blocked";
+  StreamSpec negative = fs;
+  negative.mass_rate = -0.1;
+  EXPECT_THROW(Stream(model, negative), InputError);
+  StreamSpec both = fs;
+  both.rate = 10.0;
+  both.mass_rate = 0.1;
+  EXPECT_THROW(Stream(model, both), InputError);
 }
 
 // SPEC M2: 3.7 mm granules (sd 0.05 mm), 418 per second, 2.8 m/s, here for 1 s.
