@@ -43,7 +43,7 @@ ThrowingResult throwing_of(const model::Model& m, const Landing& landing, const 
   }
   r.width = metrics::throwing_width(distance, mass, t.bin_width, t.bins, t.share);
   r.uniformity = metrics::throwing_uniformity(
-      metrics::bins_along(along, mass, t.along_from, t.along_length, t.along_bins));
+      metrics::bins_along(along, mass, t.along_from, t.along_length / t.along_bins, t.along_bins));
   r.not_landed = landing.mass_in_bed(bed) - landed_in_bed;
   r.left_domain = bed.removed_mass;
   return r;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -90,6 +91,12 @@ TEST(Landing, StalkAtRestOnTheFloorLeavesTheBedAndKeepsItsMassAndPlace) {
   EXPECT_NEAR(r.width.thrown, 3.0 * mass, 1e-12);
   EXPECT_NEAR(r.width.width, 1.025, 1e-9);  // the bin 1.000 .. 1.025 m holds them all
   EXPECT_NEAR(r.not_landed, 0.0, 1e-15);
+  // Along travel, five bins of 1 m from 0.5 m: x = 1.0, 2.0 and 3.34 m fill the first three.
+  // (The stretch's 5 m once went in as the bins' length, all of it into the first bin.)
+  const std::vector<double> along = {mass, mass, mass, 0.0, 0.0};
+  ASSERT_EQ(r.uniformity.bin_mass.size(), along.size());
+  for (std::size_t k = 0; k < along.size(); ++k)
+    EXPECT_NEAR(r.uniformity.bin_mass[k], along[k], 1e-12) << "bin " << k;
 }
 
 TEST(Landing, WithoutRemovalTheStalkAtRestAtTheEndIsCountedWhereItLies) {
