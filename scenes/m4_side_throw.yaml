@@ -1,5 +1,5 @@
 # SPEC M4 whole: the side-throwing cotton-stalk device (models/m4_side_throw: the double-flight
-# screw conveyor in its trough, the outlet and funnel, the throwing wheel with `blades` rubber
+# screw conveyor in its trough, the outlet and its duct, the throwing wheel with `blades` rubber
 # blades) pulled at 2.2 m/s over the soil plate; SPEC's three stalk factories stand for the
 # crushing rotor's output (the rotor is left out: nothing of it but its throw reaches the
 # conveyor). At the end: SPEC's throwing width and uniformity of the landed stalk (issue 13;
@@ -8,19 +8,24 @@
 #   tilth run scenes/m4_side_throw.yaml
 # The study: tilth study scenes/studies/m4_wheel_speed.yaml (and m4_blades.yaml).
 #
-# Cost: run C (docs/models/m4_side_throw.md, "Cost") reached 2.99 s in 19 min on the 2-core
-# VM (2 threads), so the 3.9 s would be about half an hour, within the hour a default run
-# may take; but the conveyor's outflow is still a third of the feed, the hold-up grows and
-# no run has reached the end yet. What the scene gives up, none of it measured against the
-# metric yet:
+# Cost (docs/models/m4_side_throw.md, "Cost"): run H3, this scene as committed, took
+# H3_WALL on the 2-core VM with 1 thread (run H2 to 3.9 s: 37 min 32 s), within the hour a
+# default run may take. What the scene gives up, and what each choice is known to cost:
 #   - the stalk's shear modulus is SPEC's / 10 (69 MPa; the step 3.2x longer); SPEC / 100
 #     stopped at once with stalk 0.9 of a radius into the screw's 13 m/s flight tips; the
 #     plate's soil gets the same modulus (SPEC's 1 MPa let landing stalk sink too deep);
+#     not measured against SPEC's modulus (about 2 hours a run at 0.1 T_R);
+#   - dt 0.1 T_R, not 0.2: at 0.2 a jam of rods against the flights blew up at 2.62 s (G);
 #   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove);
-#     `--set metrics.throwing.remove=false` keeps it there, the check of that choice;
-#   - only the travel the metrics need: 3.9 s (8.6 m of the plate's 20 m), the 5 m stretch
-#     from 4.0 m on, where the throw is assumed steady (to be measured: the conveyor has
-#     not reached a steady outflow by 3 s).
+#     `--set metrics.throwing.remove=false` keeps it there, the check of that choice (not
+#     run yet);
+#   - only the travel the metrics need: 5.1 s (11.2 m of the plate's 20 m), the 5 m stretch
+#     from 5.5 m on: the conveyor's outflow is steady from 2.25 s (the wheel at 5.45 m), and
+#     the stretch's stalk has landed by the end (run H2's last metre had not, 0.8 s after the
+#     wheel passed it);
+#   - the wheel alone (--set duct_share=1, the studies' choice): a fifth of the cost, but
+#     its centred stream throws 21 % of the stalk left of the wheel's axis where the whole
+#     machine throws 50 % (W2, W3 against H2): not yet a stand-in for the machine.
 tilth: 1
 name: m4_side_throw
 
@@ -29,10 +34,15 @@ params:
   blades: 4                   # SPEC M4 (2-4)
   conveyor_speed: 800 rpm     # SPEC M4 (800-1200)
   forward_speed: 2.2 m/s      # SPEC M4
-  seed: 1                     # the factories' random streams (repeats)
-  # The factories' share of SPEC's feed: 4.5 t/ha of stalk over 2.1 m at the forward speed
-  # is 0.45 kg/m^2 x 2.1 m x 2.2 m/s = 2.079 kg/s, a third each.
-  factory_rate: 0.45 kg/m^2 * 2.1 m * $forward_speed / 3
+  seed: 1                     # the stalk streams' random seeds (repeats)
+  # SPEC's feed: 4.5 t/ha of stalk over 2.1 m at the forward speed is
+  # 0.45 kg/m^2 x 2.1 m x 2.2 m/s = 2.079 kg/s.
+  feed_rate: 0.45 kg/m^2 * 2.1 m * $forward_speed
+  # The share of the feed made in the duct over the wheel instead of by the factories: 0 is
+  # the whole machine; 1 the wheel alone, fed at the feed rate (a conveyor that carries its
+  # feed passes it on), the trade "model only the wheel" (docs/models/m4_side_throw.md).
+  duct_share: 0
+  factory_rate: $feed_rate * (1 - $duct_share) / 3    # a third each
   stalk_modulus: 6.9e7 Pa     # SPEC M4's 0.69 GPa / 10 (see above)
   # The frame's origin is the conveyor axis at the middle of the working width, 650 mm up.
   machine_y: 1.05 m
@@ -40,17 +50,19 @@ params:
 
 param_limits:
   blades: {min: 2, max: 4}    # SPEC M4: 2-4 rubber blades
+  duct_share: {min: 0, max: 1}
   wheel_speed: {above: 0 rpm} # a wheel that does not turn throws nothing
 
 time:
-  # The stretch's stalk lands about 1 m ahead of the wheel (the machine's 2.2 m/s it keeps
-  # in the air and sliding): the wheel is at 3.0 m at 1.14 s, at 8.0 m at 3.4 s, and the last
-  # of the stretch's stalk is at rest half a second later.
-  end: 3.9 s
+  # Stalk lands from about 1 m behind the wheel to 0.6 m ahead of it (runs W2, H2): the
+  # stretch 5.5 to 10.5 m is thrown while the wheel goes from about 4.9 to 11.5 m, after the
+  # outflow is steady (2.25 s, 5.45 m); the wheel is at 11.5 m at 5.0 s.
+  end: 5.1 s
   coupling: 1
 
 bed:
-  dt: 0.2 rayleigh
+  # 0.1 T_R: at 0.2 a jam of stalk against the flights blew up at 2.62 s (run G).
+  dt: 0.1 rayleigh
   materials:
     # SPEC M4 gives no stalk density: 600 kg/m^3 assumed (green cotton stalk); the spheres'
     # density is set so that a 12-sphere clump weighs what the 7 x 126 mm cylinder of
@@ -115,6 +127,17 @@ bed:
       velocity: [-4.33 m/s, 0, -2.5 m/s]
       mass_rate: $factory_rate
       seed: $seed * 3 + 3
+    # Off unless duct_share > 0: stalk made in the duct under the outlet, centred over the
+    # disc, moving down at 1.5 m/s (assumed; the conveyor's own stalk falls 71 mm to the +y
+    # side of the disc's axis at 1.85 m/s, measured in run H2: the next step).
+    duct:
+      link: frame
+      template: stalk
+      place: centres
+      region: {lo: [-0.05 m, 1.12 m, -0.20 m], hi: [0.05 m, 1.26 m, 0 m]}
+      velocity: [0, 0, -1.5 m/s]
+      mass_rate: $feed_rate * $duct_share
+      seed: $seed * 3 + 4
 
 machine:
   urdf: ../models/m4_side_throw/m4_side_throw.urdf
@@ -140,7 +163,7 @@ metrics:
     material: stalk
     origin_y: $wheel_y
     direction: -y
-    along_from: 4.0 m
+    along_from: 5.5 m
     rest_speed: 0.05 m/s
     height: 30 mm
 
@@ -152,7 +175,7 @@ output:
   regions:
     trough: {box: {lo: [-0.18 m, -1.06 m, -0.18 m], hi: [0.43 m, 1.05 m, 0.41 m]}, link: frame}
     outlet: {box: {lo: [-0.18 m, 1.05 m, -0.30 m], hi: [0.43 m, 1.34 m, 0.41 m]}, link: frame}
-  stats_from: 1.2 s           # the throw steady (docs/models/m4_side_throw.md)
+  stats_from: 2.25 s          # the outflow steady (docs/models/m4_side_throw.md)
   frames:
     every: 0.25 s
     width: 1280

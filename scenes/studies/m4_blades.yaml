@@ -1,5 +1,5 @@
 # SPEC M4's second factor (issue 13): 2/3/4 blades at 400 r/min, three
-# repeats each (the factories' seeds): 9 runs of scenes/m4_side_throw.yaml. One thread per
+# repeats each (the stalk streams' seeds): 9 runs of scenes/m4_side_throw.yaml. One thread per
 # run, two at a time on this 2-core machine:
 #   tilth study scenes/studies/m4_blades.yaml --jobs 2
 # docs/models/m4_side_throw.md has the table and the wall time of each run.
@@ -20,5 +20,20 @@ responses:
   conveyor_torque: signals.conveyor.torque.mean
   wheel_torque: signals.wheel.torque.mean
   wall: run.wall_s
-set: {output.frames.every: 1 s}
+# The wheel alone (duct_share 1: the feed made in the duct over the wheel, the conveyor
+# empty), which throws steadily from about 0.4 s, so the sampled stretch starts at 2 m and
+# the run ends at 3.6 s, when the stretch's stalk has landed. What this trade costs against
+# the whole machine is measured in docs/models/m4_side_throw.md ("Cost"); for the whole
+# machine leave out every key of set: but output.frames.every (about 50 min a run).
+# dt 0.2 T_R: the wheel alone ran to its end at it (run W3), the whole machine needs the
+# scene's 0.1 (its jam at the flights). The first seed's runs were made with these values
+# as the scene's defaults then (2026-12-18: dt 0.2 T_R, statistics from 1.2 s), so a resume
+# runs them again, to the same result.
+set:
+  duct_share: 1
+  bed.dt: 0.2 rayleigh
+  output.stats_from: 1.2 s
+  metrics.throwing.along_from: 2.0 m
+  time.end: 3.6 s
+  output.frames.every: 1 s
 threads: 1

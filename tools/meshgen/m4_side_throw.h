@@ -47,9 +47,12 @@ struct M4Layout {
   // 0.9 kg of stalk bridged across its mouth at 1.73 s (run E): 126 mm rods arch over an
   // opening of less than two lengths. Now its walls are upright (the U's 45 deg edges are
   // 121 mm either side of the axis).
+  // Its lower edge ends more than a stalk's length (126 mm) above the blades: 30 mm above
+  // them, a stalk standing in the duct on the disc was caught between a blade and the edge
+  // and driven 0.9 of a radius into the blade (run H, t = 2.06 s), as at a casing's lip.
   double funnel_half_x = 121.0;
   double funnel_half_y = 140.0;
-  double funnel_gap = 30.0;
+  double funnel_gap = 135.0;
   double rubber_density = 1200.0;  // kg/m^3, assumed
   int segments = 72;
 };
