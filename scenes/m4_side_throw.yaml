@@ -8,14 +8,17 @@
 #   tilth run scenes/m4_side_throw.yaml
 # The study: tilth study scenes/studies/m4_wheel_speed.yaml (and m4_blades.yaml).
 #
-# Cost (docs/models/m4_side_throw.md, "Cost"): run H3, this scene as committed, took
-# H3_WALL on the 2-core VM with 1 thread (run H2 to 3.9 s: 37 min 32 s), within the hour a
-# default run may take. What the scene gives up, and what each choice is known to cost:
+# Cost (docs/models/m4_side_throw.md, "Cost"): NOT YET A COMPLETE RUN. Run H3, this scene
+# as committed, stopped at 4.53 s after 46 min 52 s on the 2-core VM (1 thread): a stalk
+# at 76.6 m/s in a jam at the flights, as at 2.62 s with 0.2 T_R (run G). Run H2, the same
+# to 3.9 s (--end 3.9), completes in 37 min 32 s. What the scene gives up, and what each
+# choice is known to cost:
 #   - the stalk's shear modulus is SPEC's / 10 (69 MPa; the step 3.2x longer); SPEC / 100
 #     stopped at once with stalk 0.9 of a radius into the screw's 13 m/s flight tips; the
 #     plate's soil gets the same modulus (SPEC's 1 MPa let landing stalk sink too deep);
 #     not measured against SPEC's modulus (about 2 hours a run at 0.1 T_R);
-#   - dt 0.1 T_R, not 0.2: at 0.2 a jam of rods against the flights blew up at 2.62 s (G);
+#   - dt 0.1 T_R, not 0.2: at 0.2 a jam of rods against the flights blew up at 2.62 s (G),
+#     at 0.1 at 4.53 s (H3): halving it postponed the jam, it did not end it;
 #   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove);
 #     `--set metrics.throwing.remove=false` keeps it there, the check of that choice (not
 #     run yet);
