@@ -119,10 +119,8 @@ ClampSpec read_clamp(const std::string& name, Reader r) {
   c.where = r.where();
   c.region = read_box(r.map("region"));
   c.region_where = r.where("region");
-  if (r.has("link")) {
-    c.link = r.string("link");
-    c.link_where = r.where("link");
-  }
+  c.link = r.string_or("link", "");  // "": fixed in space
+  c.link_where = r.where("link");
   r.finish();
   return c;
 }

@@ -245,13 +245,10 @@ SceneSpec parse_scene(const Document& doc) {
       throw InputError(rr.where(),
                        "output.regions weigh the bed's particles: the scene needs "
                        "a bed: section");
-    RegionSpec g{name, rr.where(), read_box(rr.map("box")), "", {}};
-    if (rr.has("link")) {
-      g.link = rr.string("link");
-      g.link_where = rr.where("link");
-    }
+    std::array<Vec3, 2> box = read_box(rr.map("box"));
+    s.output.regions.push_back(
+        {name, rr.where(), box, rr.string_or("link", ""), rr.where("link")});  // "": fixed
     rr.finish();
-    s.output.regions.push_back(std::move(g));
   }
   s.output.stats_from = out.quantity_or("stats_from", dim::kTime, 0.0, Range::non_negative());
   // A shortened run (--end) may stop before the steady part: it runs, and says so.

@@ -50,10 +50,8 @@ SourceSpec read_source(const std::string& name, Reader r) {
   s.centres_only = r.choice("place", {"whole", "centres"}, "whole") == "centres";
   if (s.centres_only && s.templ.empty())
     r.fail("place", "place: centres is for clumps (a template:); spheres lie wholly inside");
-  if (r.has("link")) {
-    s.link = r.string("link");
-    s.link_where = r.where("link");
-  }
+  s.link = r.string_or("link", "");  // "": fixed in space
+  s.link_where = r.where("link");
   r.finish();
   return s;
 }
