@@ -55,6 +55,11 @@ struct Simulation::Impl {
   double wall_now() const;  // s, wall plus the advance in progress
   couple::Simulation& running() const;
   std::vector<std::string> finish();
+  // The scene's metrics of the state now into summary.json and their files (a run's end).
+  void add_metrics();
+  // The same for a run that stops short (`why`: "failed", "interrupted"), marked partial;
+  // a metric that cannot be computed is said on stderr, not thrown.
+  void add_partial_metrics(const std::string& why);
 };
 
 }  // namespace tilth

@@ -262,22 +262,52 @@ std::vector<std::string> Simulation::Impl::finish() {
     summary->set_checkpoint("", hash, 0, 0.0);
   summary->set_run(*sim, wall);
   if (sim->interrupted()) {
-    // Everything so far is kept: log rows, frames, series; the summary says where it stopped.
+    // Everything so far is kept: log rows, frames, series, the metrics of what has happened;
+    // the summary says where it stopped.
+    add_partial_metrics("interrupted");
     summary->write("interrupted", fmt::format("{} at t = {:g} s of {:g} s", stop_reason,
                                               sim->time(), m.scene.time.end));
     if (m.scene.output.report && !out.empty()) write_report_of(out);
     return summary->warnings();
   }
-  if (m.scene.metrics.mixing_index || m.scene.metrics.throwing || !m.scene.metrics.peaks.empty()) {
-    post::Json metrics = post::Json::object();
-    if (m.scene.metrics.mixing_index) add_mixing_index(m, *sim, out, metrics);
-    if (m.scene.metrics.throwing && sim->landing()) add_throwing(m, *sim, out, metrics);
-    add_peaks(m, *sim, metrics);
-    summary->set_metrics(metrics);
-  }
+  add_metrics();
   summary->write("complete");
   if (m.scene.output.report && !out.empty()) write_report_of(out);
   return summary->warnings();
+}
+
+void Simulation::Impl::add_metrics() {
+  const model::Model& m = model();
+  if (!m.scene.metrics.mixing_index && !m.scene.metrics.throwing && m.scene.metrics.peaks.empty())
+    return;
+  post::Json metrics = post::Json::object();
+  if (m.scene.metrics.mixing_index) add_mixing_index(m, *sim, out, metrics);
+  if (m.scene.metrics.throwing && sim->landing()) add_throwing(m, *sim, out, metrics);
+  add_peaks(m, *sim, metrics);
+  summary->set_metrics(metrics);
+}
+
+void Simulation::Impl::add_partial_metrics(const std::string& why) {
+  const model::Model& m = model();
+  if (!m.scene.metrics.mixing_index && !m.scene.metrics.throwing && m.scene.metrics.peaks.empty())
+    return;
+  // A non-finite state (the failure itself) has no metric: bins of a NaN place are undefined.
+  if (sim->has_bed()) {
+    const dem::State& b = sim->bed();
+    for (std::size_t i = 0; i < b.n; ++i)
+      if (!std::isfinite(b.x[i] + b.y[i] + b.z[i])) {
+        std::cerr << "tilth: warning: no metrics of the run so far: the bed's state is not "
+                     "finite\n";
+        return;
+      }
+  }
+  // A metric that cannot be had from the state at the stop must not hide why it stopped.
+  try {
+    add_metrics();
+    summary->mark_metrics_partial(sim->time(), why);
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("tilth: warning: no metrics of the run so far: {}\n", e.what());
+  }
 }
 
 Simulation::Simulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -297,6 +327,8 @@ void Simulation::advance(double until) {
     I.wall = I.wall_now();
     I.advancing = false;
     I.summary->set_run(*I.sim, I.wall);
+    // Not when the disk is full: the metrics' files would fail the same way.
+    if (!dynamic_cast<const OutputError*>(&e)) I.add_partial_metrics("failed");
     I.summary->write("failed", e.what());
     if (!I.out.empty()) {
       // DESIGN: a numerical failure leaves a last snapshot for inspection (tilth render).

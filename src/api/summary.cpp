@@ -241,6 +241,21 @@ void Summary::set_resumed(const std::string& path, double time) {
   json_["run"]["resumed_from"] = r;
 }
 
+void Summary::mark_metrics_partial(double until, const std::string& why) {
+  const double end = model_.scene.time.end;
+  post::Json p = post::Json::object();
+  p["until_s"] = until;
+  p["end_s"] = end;
+  p["why"] = why;
+  json_["metrics_partial"] = p;
+  const std::string w = fmt::format(
+      "the metrics are of the run up to t = {:g} s of {:g} s, where it {}: what had landed or "
+      "mixed by then, not the scene's result",
+      until, end, why == "interrupted" ? "was interrupted" : why);
+  warnings_.push_back(w);
+  json_["warnings"].push_back(w);
+}
+
 void Summary::write(const std::string& status, const std::string& message) {
   json_["status"] = status;
   if (!message.empty()) json_["message"] = message;

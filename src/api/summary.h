@@ -27,6 +27,9 @@ class Summary {
   void set_resumed(const std::string& path, double time);
   // The published metrics the scene computes (summary.json `metrics`), set at the run's end.
   void set_metrics(post::Json metrics) { json_["metrics"] = std::move(metrics); }
+  // The metrics set are of a run that stopped at `until` s before its end (`why`: "failed",
+  // "interrupted"): summary.json `metrics_partial` and a warning say so. After set_run.
+  void mark_metrics_partial(double until, const std::string& why);
   // Rewrites the file atomically with `status` ("running", "complete", "failed"); with an
   // empty path only the status changes (a simulation without an output folder).
   void write(const std::string& status, const std::string& message = "");

@@ -210,6 +210,66 @@ TEST(PublicApi, OutputsAreThoseOfTilthRun) {
   EXPECT_GT(std::abs(peak), 1.0) << "the crank carries its unit's inertia";
 }
 
+// One stalk dropped 0.1 m lands (Hertz: 0.02 of the radii's sum deep) and rests; at 0.61 s a
+// second is shot into the floor at 20 m/s (about 0.16 deep, past max_overlap 0.05): the run
+// fails there.
+const char* kLandThenFail = R"(tilth: 1
+name: land_then_fail
+time: {end: 1 s}
+bed:
+  dt: 0.2 rayleigh
+  max_overlap: 0.05
+  materials:
+    stalk: {density: 1350 kg/m^3, shear_modulus: 6.9e7 Pa, poisson: 0.35}
+    soil: {density: 1800 kg/m^3, shear_modulus: 6.9e7 Pa, poisson: 0.25}
+  pairs:
+    stalk-stalk: {restitution: 0.45, friction: 0.5, rolling_friction: 0.05}
+    stalk-soil: {restitution: 0.2, friction: 0.6, rolling_friction: 0.29}
+  bin: {size: [6 m, 3 m, 1 m], material: soil, walls: floor}
+  templates:
+    stalk: {material: stalk, spheres: 12, radius: 3.5 mm, length: 126 mm}
+  sources:
+    drop: {template: stalk, place: centres, region: {lo: [1 m, 1 m, 0.1 m], hi: [1.01 m, 1.01 m, 0.101 m]},
+           rate: 100 Hz, duration: 0.015 s}
+    shot: {template: stalk, place: centres, region: {lo: [3 m, 1 m, 0.1 m], hi: [3.01 m, 1.01 m, 0.101 m]},
+           rate: 100 Hz, start: 0.6 s, duration: 0.015 s, velocity: [0, 0, -20 m/s]}
+metrics:
+  throwing: {material: stalk, origin_y: 2.5 m, direction: -y, along_from: 0.5 m}
+output: {log_every: 10 ms}
+)";
+
+TEST(PublicApi, AFailedRunKeepsTheMetricsOfWhatHadHappenedMarkedPartial) {
+  Folder dir;
+  tilth::Scene scene(dir.write("land_then_fail.yaml", kLandThenFail));
+  const fs::path out = dir.path / "run";
+  tilth::Simulation sim = scene.simulation({out.string(), ""});
+  EXPECT_THROW(sim.advance(scene.end_time()), tilth::NumericalError);
+  const double stopped = sim.time();
+  EXPECT_GT(stopped, 0.6);
+  EXPECT_LT(stopped, 0.7);
+  const std::string summary = read(out / "summary.json");
+  EXPECT_NE(summary.find("\"failed\""), std::string::npos);
+  // The first stalk had landed: one piece, about 1.5 m from the origin line, in the landed
+  // record and the metric, which says it is of the run up to the failure.
+  std::istringstream landed(read(out / "landed.csv"));
+  std::string line;
+  std::getline(landed, line);
+  EXPECT_EQ(line.rfind("t_s,", 0), 0u) << line;
+  int pieces = 0;
+  while (std::getline(landed, line)) ++pieces;
+  EXPECT_EQ(pieces, 1);
+  const auto number_after = [&summary](const std::string& key) {
+    const std::size_t at = summary.rfind("\"" + key + "\": ");
+    if (at == std::string::npos) return std::nan("");
+    return std::stod(summary.substr(at + key.size() + 4));
+  };
+  EXPECT_EQ(number_after("landed_pieces"), 1.0);
+  EXPECT_NEAR(number_after("throwing_width_m"), 1.5, 0.07);  // where it lay, +- half a stalk
+  EXPECT_NEAR(number_after("until_s"), stopped, 1e-9);
+  EXPECT_NE(summary.find("\"metrics_partial\""), std::string::npos);
+  EXPECT_NE(summary.find("the metrics are of the run up to t = "), std::string::npos);
+}
+
 TEST(PublicApi, AChangeFromTheApiStopsCheckpoints) {
   Folder dir;
   tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml", {{"time.end", "0.2 s"},
