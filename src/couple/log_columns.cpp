@@ -40,7 +40,7 @@ std::vector<std::string> log_columns(const model::Model& model) {
   }
   if (model.bed) {
     for (const char* b : {"bed.particles", "bed.removed", "bed.removed_mass", "bed.kinetic_energy",
-                          "bed.max_overlap"})
+                          "bed.max_overlap", "bed.max_speed"})
       c.emplace_back(b);
     if (model.bed->dem->spec().liquid)
       for (const char* l : {"bed.liquid_in_flight", "bed.liquid_absorbed", "bed.liquid_in_solids",

@@ -269,6 +269,11 @@ std::vector<double> Simulation::sample() const {
     v.push_back(bed_->removed_mass);
     v.push_back(bed_->kinetic_energy());
     v.push_back(bed_->max_overlap_fraction);
+    double v2 = 0.0;
+    for (std::size_t i = 0; i < bed_->n; ++i)
+      v2 = std::max(
+          v2, bed_->vx[i] * bed_->vx[i] + bed_->vy[i] * bed_->vy[i] + bed_->vz[i] * bed_->vz[i]);
+    v.push_back(std::sqrt(v2));
     if (model_.bed->dem->spec().liquid) {
       const dem::LiquidTotals t = dem::liquid_totals(*model_.bed->dem, *bed_);
       const double on_parts = walls_ ? dem::liquid_on_parts(walls_->walls()) : 0.0;

@@ -293,6 +293,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   ms.gravity = gravity / b.density_scale;
   ms.max_overlap_fraction = b.max_overlap;
   ms.skin = b.skin;
+  ms.max_speed = b.max_speed;
   ms.rolling = b.rolling == "none"   ? dem::RollingModel::kNone
                : b.rolling == "edem" ? dem::RollingModel::kEdem
                                      : dem::RollingModel::kConstantTorque;

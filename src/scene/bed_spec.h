@@ -214,6 +214,9 @@ struct BedSpec {
   // at tool speeds overlap physically by 0.2 (Hertz, M1 soil at 5 m/s); a blow-up goes far
   // past 0.5 within steps.
   double max_overlap = 0.5;
+  // m/s, the speed past which a particle counts as blown up; 0: the engine's default (ten
+  // times the fall from the domain's top plus 10 m/s, or three times a source's speed).
+  double max_speed = 0.0;
   // m, the neighbour lists' Verlet skin; 0: a quarter of the smallest radius. Only cost:
   // a list is exact for any skin (rebuilt when a particle moved half of it).
   double skin = 0.0;

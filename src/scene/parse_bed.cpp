@@ -214,6 +214,7 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   b.max_overlap =
       r.quantity_or("max_overlap", dim::kNone, b.max_overlap, Range::between(0.01, 1.0));
   b.skin = r.quantity_or("skin", dim::kLength, b.skin, Range::positive());
+  b.max_speed = r.quantity_or("max_speed", dim::kVelocity, b.max_speed, Range::positive());
   if (r.has("density_scale")) {
     b.density_scale_where = r.where("density_scale");
     b.density_scale = r.quantity("density_scale", dim::kNone, Range::positive());
