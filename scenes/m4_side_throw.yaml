@@ -8,24 +8,24 @@
 #   tilth run scenes/m4_side_throw.yaml
 # The study: tilth study scenes/studies/m4_wheel_speed.yaml (and m4_blades.yaml).
 #
-# Cost (docs/models/m4_side_throw.md, "Cost"): NOT YET A COMPLETE RUN. Run H3, this scene
-# as committed, stopped at 4.53 s after 46 min 52 s on the 2-core VM (1 thread): a stalk
-# at 76.6 m/s in a jam at the flights, as at 2.62 s with 0.2 T_R (run G). Run H2, the same
-# to 3.9 s (--end 3.9), completes in 37 min 32 s. What the scene gives up, and what each
-# choice is known to cost:
+# Cost (docs/models/m4_side_throw.md, "Cost"): run H5, this scene as committed, completes in
+# 41 min 40 s on the 2-core VM (--threads 2; width 1.55 m, uniformity 0.507). Its stalk
+# whipped by the flights went up to 42 m/s at the logged rows (bed.max_speed below). What
+# the scene gives up, and what each choice is known to cost:
 #   - the stalk's shear modulus is SPEC's / 10 (69 MPa; the step 3.2x longer); SPEC / 100
 #     stopped at once with stalk 0.9 of a radius into the screw's 13 m/s flight tips; the
 #     plate's soil gets the same modulus (SPEC's 1 MPa let landing stalk sink too deep);
 #     not measured against SPEC's modulus (about 2 hours a run at 0.1 T_R);
-#   - dt 0.1 T_R, not 0.2: at 0.2 a jam of rods against the flights blew up at 2.62 s (G),
-#     at 0.1 at 4.53 s (H3): halving it postponed the jam, it did not end it;
+#   - dt 0.1 T_R, not 0.2: at 0.2 rods whipped by the flights reached the engine's 76 m/s
+#     blow-up bound at 2.62 s (G), at 0.1 at 4.53 s (H3); the bound is now bed.max_speed;
 #   - landed stalk at rest leaves the bed, its mass and place kept (metrics.throwing.remove);
 #     `--set metrics.throwing.remove=false` keeps it there, the check of that choice (not
 #     run yet);
 #   - only the travel the metrics need: 5.1 s (11.2 m of the plate's 20 m), the 5 m stretch
-#     from 5.5 m on: the conveyor's outflow is steady from 2.25 s (the wheel at 5.45 m), and
-#     the stretch's stalk has landed by the end (run H2's last metre had not, 0.8 s after the
-#     wheel passed it);
+#     from 5.5 m on, chosen from run H2's outflow, steady from 2.25 s (the wheel at 5.45 m).
+#     H5 did not bear it out: its trough filled from 3.2 s (1.35 to 2.37 kg by 5.0 s), the
+#     outflow fell from about 2 to 1.3-1.8 kg/s, and the stretch's last two metres got 0.45
+#     and 0.21 kg against 0.70 to 0.95 (less thrown, and not all landed by the end);
 #   - the wheel alone (--set duct_share=1, the studies' choice): a fifth of the cost, but
 #     its centred stream throws 21 % of the stalk left of the wheel's axis where the whole
 #     machine throws 50 % (W2, W3 against H2): not yet a stand-in for the machine.
@@ -70,7 +70,7 @@ bed:
   # the flights and the trough (in its 16 mm clearance) and against each other are flung
   # faster than the flights' 13 m/s: run H3 stopped at 4.53 s on two rods pressed together
   # 8 to 12 % of the radii deep, each turning about an end in the clearance, one end at
-  # 76 m/s, driven up from 4 m/s over 2 ms by hits (one at about 9 m/s) and the squeeze,
+  # 76 m/s, driven up from 4 m/s over 2.5 ms by hits (one at about 9 m/s) and the squeeze,
   # smoothly over hundreds of steps. Read as a lever of the rigid-rod model, not an unstable
   # step: halving dt (run G against H3) moved it, did not end it; a real stalk crushes
   # there. The run goes on past such whips; log.csv's bed.max_speed shows them
