@@ -269,6 +269,7 @@ std::vector<double> Simulation::sample() const {
     v.push_back(bed_->removed_mass);
     v.push_back(bed_->kinetic_energy());
     v.push_back(bed_->max_overlap_fraction);
+    // The fastest particle at this row (a whip between two rows is not seen).
     double v2 = 0.0;
     for (std::size_t i = 0; i < bed_->n; ++i)
       v2 = std::max(
