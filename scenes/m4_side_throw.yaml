@@ -9,7 +9,10 @@
 # The study: tilth study scenes/studies/m4_wheel_speed.yaml (and m4_blades.yaml).
 #
 # Cost (docs/models/m4_side_throw.md, "Cost"): run H5, this scene as committed, completes in
-# 41 min 40 s on the 2-core VM (--threads 2; width 1.55 m, uniformity 0.507). Its stalk
+# 41 min 40 s on the 2-core VM (--threads 2; width 1.55 m, uniformity 0.507); seed 2 in
+# 41 min 19 s on 1 thread (1.65 m, 0.693). NOT EVERY SEED COMPLETES: seed 3 stopped at
+# 2.53 s with two stalk spheres squeezed half their radii into each other in the trough's
+# clearance just past the third factory (exit 3; its partial metrics are kept). Stalk
 # whipped by the flights went up to 42 m/s at the logged rows (bed.max_speed below). What
 # the scene gives up, and what each choice is known to cost:
 #   - the stalk's shear modulus is SPEC's / 10 (69 MPa; the step 3.2x longer); SPEC / 100

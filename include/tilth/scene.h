@@ -41,6 +41,9 @@ struct SimulationOptions {
   // A run's output folder to continue from its latest checkpoint (`tilth run --resume`);
   // the scene and settings must be those it was started with. Implies out = resume.
   std::string resume;
+  // false with resume: continue in memory and write nothing, so a run's folder can be
+  // looked into from a checkpoint without its summary.json and log.csv being rewritten.
+  bool files = true;
 };
 
 class Scene {

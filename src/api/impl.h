@@ -29,6 +29,13 @@ struct Simulation::Impl {
   std::unique_ptr<couple::Simulation> sim;
 
   std::filesystem::path out;  // empty: no files
+  // A resume with files = false runs in this copy of the run's checkpoints and log
+  // (removed with the simulation), so the run's own folder is only read.
+  std::filesystem::path scratch;
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  ~Impl();
   std::unique_ptr<api::Summary> summary;
   std::unique_ptr<couple::Checkpointer> checkpoints;  // with an output folder
   couple::CheckpointInfo info;

@@ -118,7 +118,35 @@ void add_peaks(const model::Model& m, const couple::Simulation& sim, post::Json&
   }
 }
 
+// A scratch folder holding a run's checkpoints and log.csv, for a resume that must leave
+// the run's own folder as it is (SimulationOptions::files = false).
+fs::path look_copy(const std::string& run) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() /
+                       fmt::format("tilth_look_{}_{}", static_cast<long>(getpid()), ++counter);
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  fs::create_directories(dir / "checkpoints", ec);
+  if (!ec && fs::exists(fs::path(run) / "log.csv"))
+    fs::copy_file(fs::path(run) / "log.csv", dir / "log.csv", ec);
+  if (!ec && fs::is_directory(fs::path(run) / "checkpoints"))
+    for (const auto& e : fs::directory_iterator(fs::path(run) / "checkpoints", ec))
+      if (e.path().extension() == ".tck" && !ec)
+        fs::copy_file(e.path(), dir / "checkpoints" / e.path().filename(), ec);
+  if (ec)
+    throw OutputError(dir.string(),
+                      fmt::format("cannot copy the run in {} here: {}", run, ec.message()));
+  return dir;
+}
+
 }  // namespace
+
+Simulation::Impl::~Impl() {
+  if (scratch.empty()) return;
+  sim.reset();  // closes log.csv before the folder goes
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+}
 
 void Simulation::Impl::start(const SimulationOptions& options) {
   const model::Model& m = model();
@@ -128,9 +156,10 @@ void Simulation::Impl::start(const SimulationOptions& options) {
     if (!options.out.empty() && fs::path(options.out) != fs::path(options.resume))
       throw InputError({"--out " + options.out, 0, 0},
                        "--resume continues in its own folder; leave --out out");
-    out = options.resume;
+    out = options.files ? fs::path(options.resume) : look_copy(options.resume);
+    if (!options.files) scratch = out;
     std::vector<std::string> skipped;
-    const couple::Checkpoint ck = couple::read_latest_checkpoint(options.resume, skipped);
+    const couple::Checkpoint ck = couple::read_latest_checkpoint(out.string(), skipped);
     for (const std::string& s : skipped)
       std::cerr << fmt::format("tilth: warning: skipped a checkpoint that does not read back: {}\n",
                                s);
@@ -200,7 +229,7 @@ void Simulation::Impl::start_resumed(const couple::Checkpoint& ck) {
     std::cerr << fmt::format(
         "tilth: the run in {} is complete (t = {:g} s, time.end {:g} s): nothing to resume; "
         "--end T continues it to T\n",
-        out.string(), ck.info.time, m.scene.time.end);
+        fs::path(ck.path).parent_path().parent_path().string(), ck.info.time, m.scene.time.end);
     return;
   }
   info = ck.info;

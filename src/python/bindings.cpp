@@ -300,10 +300,14 @@ PYBIND11_MODULE(tilth, m) {
             tilth::SimulationOptions o;
             if (!out.is_none()) o.out = text_of(out);
             if (!resume.is_none()) o.resume = text_of(resume);
+            // None means no files, with resume too: the run's folder is only read.
+            o.files = resume.is_none() || !out.is_none();
             py::gil_scoped_release release;
             return s.simulation(o);
           },
           py::arg("out") = py::none(), py::arg("resume") = py::none(),
           "A simulation at t = 0 (the bed prepared or read); `out`: an output folder as tilth "
-          "run --out (None: no files); `resume`: a run's folder to continue.");
+          "run --out (None: no files); `resume`: a run's folder to continue from its latest "
+          "checkpoint, in that folder when `out` is the same folder, in memory and writing "
+          "nothing when `out` is None.");
 }

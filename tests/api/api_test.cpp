@@ -270,6 +270,43 @@ TEST(PublicApi, AFailedRunKeepsTheMetricsOfWhatHadHappenedMarkedPartial) {
   EXPECT_NE(summary.find("the metrics are of the run up to t = "), std::string::npos);
 }
 
+// A look into a finished run from its checkpoint (files = false) steps on in memory and
+// leaves the run's folder as it was: summary.json and log.csv byte for byte.
+TEST(PublicApi, AResumeWithoutFilesLeavesTheRunsFolderAsItWas) {
+  Folder dir;
+  const std::string scene_path = kSource + "/scenes/m1_fourbar.yaml";
+  const fs::path out = dir.path / "run";
+  {
+    tilth::Scene scene(scene_path, {{"time.end", "0.1 s"},
+                                    {"output.frames.every", "10 s"},
+                                    {"output.checkpoint_every", "0.05 s"}});
+    tilth::Simulation sim = scene.simulation({out.string(), ""});
+    sim.advance(scene.end_time());
+    sim.finish();
+  }
+  const std::string summary = read(out / "summary.json"), log = read(out / "log.csv");
+  ASSERT_NE(summary.find("\"complete\""), std::string::npos);
+  tilth::Scene further(scene_path, {{"time.end", "0.2 s"},
+                                    {"output.frames.every", "10 s"},
+                                    {"output.checkpoint_every", "0.05 s"}});
+  tilth::SimulationOptions look;
+  look.resume = out.string();
+  look.files = false;
+  std::string scratch;
+  {
+    tilth::Simulation sim = further.simulation(look);
+    scratch = sim.out();
+    EXPECT_NE(fs::path(scratch), out);
+    EXPECT_NEAR(sim.time(), 0.1, 1e-9);
+    sim.advance(0.2);
+    EXPECT_NEAR(sim.time(), 0.2, 1e-9);
+    EXPECT_NE(sim.machine().joint("crank").position, 0.0);
+  }
+  EXPECT_EQ(read(out / "summary.json"), summary);
+  EXPECT_EQ(read(out / "log.csv"), log);
+  EXPECT_FALSE(fs::exists(scratch)) << "the scratch copy " << scratch << " was left behind";
+}
+
 TEST(PublicApi, AChangeFromTheApiStopsCheckpoints) {
   Folder dir;
   tilth::Scene scene(kSource + "/scenes/m1_fourbar.yaml", {{"time.end", "0.2 s"},
