@@ -57,7 +57,7 @@ struct Simulation::Impl {
   // latest checkpoint; with an output folder, summary.json "running" first.
   void start(const SimulationOptions& options);
   void start_fresh();
-  void start_resumed(const couple::Checkpoint& ck);
+  void start_resumed(const couple::Checkpoint& ck, const std::string& run);  // run: its folder
   void record_change(const std::string& what);
   double wall_now() const;  // s, wall plus the advance in progress
   couple::Simulation& running() const;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -121,7 +122,7 @@ void add_peaks(const model::Model& m, const couple::Simulation& sim, post::Json&
 // A scratch folder holding a run's checkpoints and log.csv, for a resume that must leave
 // the run's own folder as it is (SimulationOptions::files = false).
 fs::path look_copy(const std::string& run) {
-  static int counter = 0;
+  static std::atomic<int> counter{0};
   const fs::path dir = fs::temp_directory_path() /
                        fmt::format("tilth_look_{}_{}", static_cast<long>(getpid()), ++counter);
   std::error_code ec;
@@ -137,6 +138,11 @@ fs::path look_copy(const std::string& run) {
     throw OutputError(dir.string(),
                       fmt::format("cannot copy the run in {} here: {}", run, ec.message()));
   return dir;
+}
+
+// Whether the scene asks for any metric (summary.json `metrics`).
+bool wants_metrics(const scene::MetricsSpec& ms) {
+  return ms.mixing_index || ms.throwing || !ms.peaks.empty();
 }
 
 }  // namespace
@@ -166,7 +172,7 @@ void Simulation::Impl::start(const SimulationOptions& options) {
     check_resumable(m, options.resume, ck);
     complete_at_start = ck.info.time + 0.5 * m.base_dt() >= m.scene.time.end;
     summary = std::make_unique<api::Summary>(m, (out / "summary.json").string());
-    start_resumed(ck);
+    start_resumed(ck, options.resume);
   } else {
     out = options.out;
     if (!out.empty()) {
@@ -221,7 +227,7 @@ void Simulation::Impl::start_fresh() {
 
 // From the latest checkpoint that reads back whole (checked by the caller). A run that
 // had reached its end is not read at all (nothing to step; its files stay as they are).
-void Simulation::Impl::start_resumed(const couple::Checkpoint& ck) {
+void Simulation::Impl::start_resumed(const couple::Checkpoint& ck, const std::string& run) {
   const model::Model& m = model();
   if (complete_at_start) {
     complete_time = ck.info.time;
@@ -229,7 +235,7 @@ void Simulation::Impl::start_resumed(const couple::Checkpoint& ck) {
     std::cerr << fmt::format(
         "tilth: the run in {} is complete (t = {:g} s, time.end {:g} s): nothing to resume; "
         "--end T continues it to T\n",
-        fs::path(ck.path).parent_path().parent_path().string(), ck.info.time, m.scene.time.end);
+        run, ck.info.time, m.scene.time.end);
     return;
   }
   info = ck.info;
@@ -307,8 +313,7 @@ std::vector<std::string> Simulation::Impl::finish() {
 
 void Simulation::Impl::add_metrics() {
   const model::Model& m = model();
-  if (!m.scene.metrics.mixing_index && !m.scene.metrics.throwing && m.scene.metrics.peaks.empty())
-    return;
+  if (!wants_metrics(m.scene.metrics)) return;
   post::Json metrics = post::Json::object();
   if (m.scene.metrics.mixing_index) add_mixing_index(m, *sim, out, metrics);
   if (m.scene.metrics.throwing && sim->landing()) add_throwing(m, *sim, out, metrics);
@@ -317,9 +322,7 @@ void Simulation::Impl::add_metrics() {
 }
 
 void Simulation::Impl::add_partial_metrics(const std::string& why) {
-  const model::Model& m = model();
-  if (!m.scene.metrics.mixing_index && !m.scene.metrics.throwing && m.scene.metrics.peaks.empty())
-    return;
+  if (!wants_metrics(model().scene.metrics)) return;
   // A non-finite state (the failure itself) has no metric: bins of a NaN place are undefined.
   if (sim->has_bed()) {
     const dem::State& b = sim->bed();
