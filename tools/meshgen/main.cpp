@@ -1,4 +1,4 @@
-// tilth_meshgen: writes the committed M1 and rig STL parts and URDF files from their
+// tilth_meshgen: writes the committed M1, M2, M4 and rig STL parts and URDF files from their
 // parametric source and prints the geometry report (docs/models/m1_tossing.md, rigs.md).
 #include <filesystem>
 #include <fstream>
@@ -9,6 +9,7 @@
 #include "bending_rig.h"
 #include "m1_machine.h"
 #include "m1_model.h"
+#include "m2_rotor.h"
 #include "m4_side_throw.h"
 #include "rotary_rig.h"
 #include "test_rigs.h"
@@ -26,8 +27,8 @@ int main(int argc, char** argv) {
       report = true;
     } else {
       std::cerr << "usage: tilth_meshgen --out REPO_ROOT [--report]\n"
-                   "  writes meshes/{m1_tossing,m1_machine,m4_side_throw,rigs}/*.stl and "
-                   "models/{m1_tossing,m1_machine,m4_side_throw,rigs}/*.urdf "
+                   "  writes meshes/{m1_tossing,m1_machine,m2_rotor,m4_side_throw,rigs}/*.stl and "
+                   "models/{m1_tossing,m1_machine,m2_rotor,m4_side_throw,rigs}/*.urdf "
                    "under REPO_ROOT;\n  --report prints the geometry figures.\n";
       return arg == "--help" ? 0 : 2;
     }
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
       files.merge(generate_rotary_rig());
       files.merge(generate_m1_machine());
       files.merge(generate_m4_machine());
+      files.merge(generate_m2_machine());
       for (const auto& [rel, bytes] : files) {
         const fs::path path = fs::path(out) / rel;
         fs::create_directories(path.parent_path());
@@ -61,7 +63,9 @@ int main(int argc, char** argv) {
                 << report_text(build_unit(0.0), "m1_unit_ad_vertical (psi = 0)") << "\n"
                 << rigs_report_text(build_rigs()) << "\n"
                 << m1_machine_report_text(build_m1_machine()) << "\n"
-                << m4_machine_report_text(build_m4_machine());
+                << m4_machine_report_text(build_m4_machine()) << "\n"
+                << m2_machine_report_text(build_m2_machine(M2Extent::whole)) << "\n"
+                << m2_machine_report_text(build_m2_machine(M2Extent::strip));
     }
   } catch (const std::exception& e) {
     std::cerr << "tilth_meshgen: " << e.what() << "\n";

@@ -1,4 +1,4 @@
-# Tests of the mesh generator (M1 unit, M1 machine, M4 device and rigs): mass properties against closed forms, the URDF's zero pose
+# Tests of the mesh generator (M1 unit, M1 machine, M2 and M4 devices and rigs): mass properties against closed forms, the URDF's zero pose
 # and kinematics, determinism, and that the committed files equal a fresh generation.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -17,7 +17,8 @@ endfunction()
 meshgen_add_test(meshgen_mesh_test mesh_test.cpp)
 target_link_libraries(meshgen_mesh_test PRIVATE tilth_meshgen_lib)
 
-meshgen_add_test(meshgen_model_test model_test.cpp m1_machine_test.cpp m4_side_throw_test.cpp)
+meshgen_add_test(meshgen_model_test model_test.cpp m1_machine_test.cpp m4_side_throw_test.cpp
+  m2_rotor_test.cpp)
 target_link_libraries(meshgen_model_test PRIVATE tilth_meshgen_lib urdfdom::urdfdom_model)
 
 meshgen_add_test(meshgen_rigs_test rigs_test.cpp rotary_rig_test.cpp)

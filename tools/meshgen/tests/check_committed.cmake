@@ -1,4 +1,4 @@
-# Regenerates the M1 unit, M1 machine, M4 device and rig files into TMP and fails unless they are byte-identical to the
+# Regenerates the M1 unit, M1 machine, M2 device, M4 device and rig files into TMP and fails unless they are byte-identical to the
 # committed ones in REPO (and no generated file is missing or extra there).
 file(REMOVE_RECURSE ${TMP})
 execute_process(COMMAND ${GEN} --out ${TMP} RESULT_VARIABLE rc)
@@ -7,6 +7,7 @@ if(NOT rc EQUAL 0)
 endif()
 set(n 0)
 foreach(dir meshes/m1_tossing models/m1_tossing meshes/m1_machine models/m1_machine
+    meshes/m2_rotor models/m2_rotor
     meshes/m4_side_throw models/m4_side_throw meshes/rigs models/rigs)
   file(GLOB generated RELATIVE ${TMP}/${dir} ${TMP}/${dir}/*)
   file(GLOB committed RELATIVE ${REPO}/${dir} ${REPO}/${dir}/*.stl ${REPO}/${dir}/*.urdf)
