@@ -2,6 +2,7 @@
 #include "dem/model.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -53,6 +54,15 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
     p.normal /= len;
     if (p.material < 0 || static_cast<std::size_t>(p.material) >= nm)
       bad(fmt::format("dem: plane wall '{}' has no valid material", p.name));
+    if (spec_.periodic_y && std::abs(p.normal.y()) > 1e-12)
+      bad(fmt::format("dem: plane wall '{}' faces y, across which the domain is periodic", p.name));
+  }
+  keep_box_ = d;
+  if (spec_.periodic_y) {
+    const double len = d.hi.y() - d.lo.y();
+    periodic_ = Periodic{true, d.lo.y(), len, 1.0 / len, 0.5 * len};
+    keep_box_.lo.y() = -std::numeric_limits<double>::infinity();
+    keep_box_.hi.y() = std::numeric_limits<double>::infinity();
   }
 
   pairs_.assign(nm * nm, PairConstants{});

@@ -12,6 +12,7 @@
 #include "core/vec.h"
 #include "dem/clumps/clump_template.h"
 #include "dem/drag/air_drag.h"
+#include "dem/periodic.h"
 
 namespace tilth::dem {
 
@@ -98,7 +99,10 @@ struct ModelSpec {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);  // m/s^2
   double dt = 0.0;                       // s, time step (see timestep.h for dt auto)
   Box domain;                            // m, particles leaving it are removed
-  std::vector<PlaneWall> planes;         // analytic walls
+  // The domain repeats along y (periodic.h): particles wrap instead of leaving in y, and no
+  // plane wall may face y.
+  bool periodic_y = false;
+  std::vector<PlaneWall> planes;  // analytic walls
   RollingModel rolling = RollingModel::kConstantTorque;
   double skin = 0.0;  // m, Verlet skin; 0 picks 0.25 * smallest radius at the first rebuild
   // Blow-up bounds (step.h): overlap / (R_i + R_j) and speed above which the run stops.
@@ -133,6 +137,11 @@ class Model {
   const Vec3& gravity() const { return spec_.gravity; }
   double dt() const { return spec_.dt; }
   const Box& domain() const { return spec_.domain; }
+  // The y period (off unless spec().periodic_y).
+  const Periodic& periodic() const { return periodic_; }
+  // The box a particle must stay in not to be removed: the domain, unbounded in y when it
+  // is periodic.
+  const Box& keep_box() const { return keep_box_; }
   const std::vector<PlaneWall>& planes() const { return spec_.planes; }
   RollingModel rolling() const { return spec_.rolling; }
   double max_speed() const { return max_speed_; }
@@ -146,6 +155,8 @@ class Model {
   std::vector<PairConstants> pairs_;  // (materials^2), row-major
   double max_speed_ = 0.0;            // m/s
   std::vector<DragShape> drag_shapes_;
+  Periodic periodic_;
+  Box keep_box_;
 };
 
 // beta = ln e / sqrt(ln^2 e + pi^2) (Tsuji et al. 1992 as used by EDEM and LIGGGHTS).

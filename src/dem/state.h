@@ -23,6 +23,7 @@ struct NeighbourList {
   Vec3 grid_lo = Vec3::Zero();           // m, corner of cell (0, 0, 0)
   std::size_t gx = 0, gy = 0, gz = 0;    // grid cells per axis; cell id (ix gy + iy) gz + iz
   double r_max = 0.0;                    // m, largest radius at the last build
+  Periodic periodic;                     // the model's y period at the last build (periodic.h)
   std::vector<std::uint32_t> row_start;  // first pair of particle i (n + 1)
   std::vector<std::uint32_t> nbr;        // j of each pair (pairs; capacity may be larger)
   std::size_t pairs = 0;                 // pairs in the list

@@ -316,10 +316,16 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
                                    "above it)",
                                    src.name, ms.domain.lo.x(), ms.domain.lo.y(), ms.domain.lo.z(),
                                    ms.domain.hi.x(), ms.domain.hi.y(), ms.domain.hi.z()));
-  if (b.floor_only)
+  if (b.floor_only) {
     ms.planes.push_back({"floor", bin.lo, Vec3::UnitZ(), wall});
-  else
+  } else if (b.periodic_y) {
+    ms.periodic_y = true;
+    ms.planes.push_back({"floor", bin.lo, Vec3::UnitZ(), wall});
+    ms.planes.push_back({"wall_x_lo", bin.lo, Vec3::UnitX(), wall});
+    ms.planes.push_back({"wall_x_hi", bin.hi, -Vec3::UnitX(), wall});
+  } else {
     dem::add_box_walls(ms, bin, wall, false);
+  }
 
   if (b.fill) {
     bm.kinds.push_back({bm.fill_material, b.fill->radius * (1.0 - b.fill->radius_spread)});

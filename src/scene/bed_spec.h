@@ -199,6 +199,9 @@ struct BedSpec {
   // bin.walls: floor: only the floor is a wall (SPEC M4's field plate); what crosses the
   // bin's sides leaves the domain, counted (State::removed_mass), instead of bouncing back.
   bool floor_only = false;
+  // bin.walls: periodic_y: the floor and the x walls; the bin's y range repeats (SPEC M2's
+  // strip, dem/periodic.h): what leaves one side enters at the other.
+  bool periodic_y = false;
   std::optional<FillSpec> fill;
   std::optional<TubeSpec> tube;    // instead of fill: a bonded straw and the like
   std::optional<BondsSpec> bonds;  // absent: no bonds, nothing allocated for them

@@ -172,7 +172,10 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   b.bin_hi = b.bin_lo + size;
   b.wall_material = bin.string("material");
   b.wall_where = bin.where("material");
-  b.floor_only = bin.choice("walls", {"box", "floor"}, "box") == "floor";
+  const SourceLocation size_where = bin.where("size");
+  const std::string walls = bin.choice("walls", {"box", "floor", "periodic_y"}, "box");
+  b.floor_only = walls == "floor";
+  b.periodic_y = walls == "periodic_y";
   bin.finish();
   if (auto fr = r.optional_map("fill")) {
     b.fill = read_fill(*fr, size.z());
@@ -201,7 +204,13 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
   if (auto lr = r.optional_map("liquid")) b.liquid = read_liquid(*lr);
   if (auto dr = r.optional_map("drag")) b.drag = read_drag(*dr);
   for (auto& [name, sr] : r.named_maps("sources")) b.sources.push_back(read_source(name, sr));
-  for (auto& [name, cr] : r.named_maps("clamps")) b.clamps.push_back(read_clamp(name, cr));
+  for (auto& [name, cr] : r.named_maps("clamps")) {
+    // Why refused: a clamp sets its particles where its body carries them, past the seam
+    // or not; nothing wraps them (not yet needed by a scene).
+    if (b.periodic_y)
+      cr.fail("", "a clamp cannot hold particles in a bed periodic in y (bin.walls: periodic_y)");
+    b.clamps.push_back(read_clamp(name, cr));
+  }
   for (auto& [name, tr] : r.named_maps("templates")) b.templates.push_back(read_template(name, tr));
   for (auto& [name, sr] : r.named_maps("strew")) {
     b.strew.push_back(read_strew(name, sr));
@@ -246,6 +255,20 @@ BedSpec read_bed(Reader r, const std::string& scene_folder) {
       s.radius *= a;
       s.radius_sd *= a;
     }
+  }
+  // The engine's neighbour grid needs three cells across a periodic width (dem/periodic.h):
+  // said here with the bin's line, for the fill's spheres (sources and clumps are checked
+  // when the run meets them).
+  if (b.periodic_y && b.fill) {
+    const double r_max = b.fill->radius * (1.0 + b.fill->radius_spread);
+    const double r_min = b.fill->radius * (1.0 - b.fill->radius_spread);
+    const double cell = 2.0 * r_max + (b.skin > 0.0 ? b.skin : 0.25 * r_min);
+    if (b.bin_hi.y() - b.bin_lo.y() < 3.0 * cell)
+      throw InputError(size_where,
+                       fmt::format("bed.bin.size: a periodic bed {:g} m wide is less than three "
+                                   "neighbour cells ({:g} m each: the largest sphere's "
+                                   "diameter and the skin); make it at least {:g} m wide",
+                                   b.bin_hi.y() - b.bin_lo.y(), cell, 3.0 * cell));
   }
   if (r.has("file")) {
     b.file_where = r.where("file");

@@ -1,6 +1,6 @@
 # One executable for the engine's tests, which mirror src/dem's folders.
 tilth_add_test(dem_test model_test.cpp box_test.cpp timestep_test.cpp repose_test.cpp
-  fused_pass_test.cpp
+  fused_pass_test.cpp periodic_test.cpp
   contact/impact_test.cpp contact/friction_test.cpp contact/rolling_test.cpp
   neighbour/neighbour_test.cpp
   mesh/mesh_wall_force_test.cpp

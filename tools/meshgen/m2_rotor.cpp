@@ -18,6 +18,10 @@ const std::string kMeshDir = "meshes/m2_rotor/";
 constexpr double kRootInTube = 2.0;    // mm, the blades reach this far into the tube's wall
 constexpr double kTubeWall = 6.0;      // mm, the rotor tube's wall (assumed)
 constexpr double kTubeWallFert = 2.0;  // mm, the fertiliser tube's wall (assumed)
+// mm, how far the strip's parts run past its seams: more than the reach of any particle of
+// the M2 bed (12 mm straw spheres and their skin), and room for the neighbours' blades whose
+// front parts reach across (the widest, 65 mm).
+constexpr double kStripMargin = 70.0;
 
 // A point at radius r (mm) and angle a (rad, in the rotor's turning sense from straight
 // down): the up-cut rotor turns about -y, so a grows from -z towards +x.
@@ -171,6 +175,48 @@ void add_tube(TriMesh& m, const std::vector<ProfilePt>& path, double y, double d
   }
 }
 
+// The rotor over y0 .. y1: the tube (a cavity inside) and the blades reaching into its wall.
+TriMesh rotor_mesh(const M2Layout& lay, double y0, double y1,
+                   const std::vector<BladePlace>& blades) {
+  TriMesh rotor;
+  const double ro = 0.5 * lay.shaft_d;
+  add_prism_y(rotor, regular_polygon({0, 0}, ro, lay.segments), y0, y1);
+  add_cavity_prism_y(rotor, regular_polygon({0, 0}, ro - kTubeWall, lay.segments), y0 + 1.0,
+                     y1 - 1.0);
+  for (const BladePlace& b : blades) add_blade(rotor, shape_of(b.kind), b, ro - kRootInTube);
+  return rotor;
+}
+
+// The frame over y0 .. y1: the bar behind the rotor, the shovels at `shovels` hanging from
+// it with their fertiliser tubes, and the levelling board.
+TriMesh frame_mesh(const M2Layout& lay, double y0, double y1, const std::vector<double>& shovels) {
+  TriMesh frame;
+  const double surface_z = -(deep_blade().rho_b - lay.depth);
+  const double bar_x = lay.bar_x, bar_z = lay.bar_z, fb = 0.5 * lay.frame_bar;
+  add_box(frame, bar_x - fb, bar_x + fb, y0, y1, bar_z - fb, bar_z + fb);
+  const std::vector<ProfilePt> ridge = shovel_profile(lay, surface_z, bar_z - fb);
+  const double depth = 0.5 * lay.shovel_width / std::tan(0.5 * lay.shovel_angle_deg * kDeg);
+  for (double y : shovels) {
+    add_shovel(frame, lay, ridge, y);
+    // The fertiliser tube behind the shovel: upright from the bar, then bent to fall
+    // tube_bend_deg below the horizontal to its outlet, which sits on the tip's level
+    // 1 mm clear of the edge's back face.
+    const double ro_t = 0.5 * lay.tube_d + kTubeWallFert;
+    const ProfilePt tip = ridge.front();
+    const double tau = lay.edge_tau_a_deg * kDeg, slope = lay.tube_bend_deg * kDeg;
+    const double z_o = tip.z + ro_t;
+    const double back_at = tip.x - 2 * depth - (z_o - tip.z) / std::tan(tau);
+    const ProfilePt outlet{back_at - (ro_t + 1.0) / std::sin(tau), z_o};
+    const double x_up = -lay.shovel_arc_r - 2 * depth - ro_t - 1.0;  // behind the upright part
+    const ProfilePt bend{x_up, outlet.z + (outlet.x - x_up) * std::tan(slope)};
+    add_tube(frame, {{x_up, bar_z - fb}, bend, outlet}, y, lay.tube_d, kTubeWallFert, 12);
+  }
+  const double board_top = surface_z + lay.board_clearance + lay.board_height;
+  add_box(frame, lay.board_x - lay.board_thick, lay.board_x, y0, y1,
+          surface_z + lay.board_clearance, board_top);
+  return frame;
+}
+
 }  // namespace
 
 double spiral_start_radius(double R, double S, double b) {
@@ -294,45 +340,43 @@ M2Machine build_m2_machine(M2Extent extent, const M2Layout& lay) {
   for (double y : m2_seedbed_centres(lay))
     if (y > m.y_lo && y < m.y_hi) m.shovel_y.push_back(y);
 
-  // The rotor: the tube (a cavity inside) and the blades reaching into its wall.
-  TriMesh rotor;
-  const double ro = 0.5 * lay.shaft_d;
-  add_prism_y(rotor, regular_polygon({0, 0}, ro, lay.segments), m.y_lo, m.y_hi);
-  add_cavity_prism_y(rotor, regular_polygon({0, 0}, ro - kTubeWall, lay.segments), m.y_lo + 1.0,
-                     m.y_hi - 1.0);
-  for (const BladePlace& b : m.blades) add_blade(rotor, shape_of(b.kind), b, ro - kRootInTube);
-  m.rotor = steel_part("rotor", std::move(rotor));
-
-  // The frame: the bar behind the rotor, the shovels hanging from it with their tubes, and
-  // the levelling board. The strip's frame spans just the strip, so that its periodic
-  // images join into the whole width.
-  TriMesh frame;
-  const double surface_z = -(deep_blade().rho_b - lay.depth);
-  const double bar_x = lay.bar_x, bar_z = lay.bar_z, fb = 0.5 * lay.frame_bar;
-  const double frame_lo = extent == M2Extent::whole ? m.y_lo - 75.0 : m.y_lo;
-  const double frame_hi = extent == M2Extent::whole ? m.y_hi + 75.0 : m.y_hi;
-  add_box(frame, bar_x - fb, bar_x + fb, frame_lo, frame_hi, bar_z - fb, bar_z + fb);
-  const std::vector<ProfilePt> ridge = shovel_profile(lay, surface_z, bar_z - fb);
-  const double depth = 0.5 * lay.shovel_width / std::tan(0.5 * lay.shovel_angle_deg * kDeg);
-  for (double y : m.shovel_y) {
-    add_shovel(frame, lay, ridge, y);
-    // The fertiliser tube behind the shovel: upright from the bar, then bent to fall
-    // tube_bend_deg below the horizontal to its outlet, which sits on the tip's level
-    // 1 mm clear of the edge's back face.
-    const double ro_t = 0.5 * lay.tube_d + kTubeWallFert;
-    const ProfilePt tip = ridge.front();
-    const double tau = lay.edge_tau_a_deg * kDeg, slope = lay.tube_bend_deg * kDeg;
-    const double z_o = tip.z + ro_t;
-    const double back_at = tip.x - 2 * depth - (z_o - tip.z) / std::tan(tau);
-    const ProfilePt outlet{back_at - (ro_t + 1.0) / std::sin(tau), z_o};
-    const double x_up = -lay.shovel_arc_r - 2 * depth - ro_t - 1.0;  // behind the upright part
-    const ProfilePt bend{x_up, outlet.z + (outlet.x - x_up) * std::tan(slope)};
-    add_tube(frame, {{x_up, bar_z - fb}, bend, outlet}, y, lay.tube_d, kTubeWallFert, 12);
+  if (extent == M2Extent::whole) {
+    m.rotor = steel_part("rotor", rotor_mesh(lay, m.y_lo, m.y_hi, m.blades));
+    m.frame = steel_part("frame", frame_mesh(lay, m.y_lo - 75.0, m.y_hi + 75.0, m.shovel_y));
+    return m;
   }
-  const double board_top = surface_z + lay.board_clearance + lay.board_height;
-  add_box(frame, lay.board_x - lay.board_thick, lay.board_x, frame_lo, frame_hi,
-          surface_z + lay.board_clearance, board_top);
-  m.frame = steel_part("frame", std::move(frame));
+  // The strip's parts as a periodic bed meets them (dem/periodic.h: each particle sees a
+  // part through its image nearest the part's middle): the machine over the strip and
+  // kStripMargin past both seams, its neighbours' blades and shovels copied in whole where
+  // they lie inside that, so that a particle at a seam meets the blade across it, and the
+  // tube, bar and board run on without an end. Their mass and inertia are the strip's own.
+  const double period = m.y_hi - m.y_lo;
+  const double lo = m.y_lo - kStripMargin, hi = m.y_hi + kStripMargin;
+  std::vector<BladePlace> blades = m.blades;
+  for (const BladePlace& b : m.blades)
+    for (double shift : {-period, period}) {
+      BladePlace c = b;
+      c.y += shift;
+      const BladeShape& sh = shape_of(c.kind);
+      const double reach = c.bend == 0 ? 0.5 * sh.thick : sh.working_width;
+      const double y0 = std::min(c.y - 0.5 * sh.thick, c.y + c.bend * reach);
+      const double y1 = std::max(c.y + 0.5 * sh.thick, c.y + c.bend * reach);
+      if (y0 >= lo && y1 <= hi) {
+        blades.push_back(c);
+        m.copies.push_back(c);
+      }
+    }
+  std::vector<double> shovels = m.shovel_y;
+  for (double y : m.shovel_y)
+    for (double shift : {-period, period})
+      if (y + shift - lay.shovel_width >= lo && y + shift + lay.shovel_width <= hi)
+        shovels.push_back(y + shift);
+  const MassProps rotor_mp =
+      mass_properties(rotor_mesh(lay, m.y_lo, m.y_hi, m.blades), kSteelDensity, 0.001);
+  const MassProps frame_mp =
+      mass_properties(frame_mesh(lay, m.y_lo, m.y_hi, m.shovel_y), kSteelDensity, 0.001);
+  m.rotor = LinkPart{"rotor", rotor_mesh(lay, lo, hi, blades), rotor_mp};
+  m.frame = LinkPart{"frame", frame_mesh(lay, lo, hi, shovels), frame_mp};
   return m;
 }
 

@@ -98,8 +98,10 @@ enum class M2Extent { whole, strip };
 struct M2Machine {
   M2Layout lay;
   M2Extent extent = M2Extent::whole;
-  double y_lo = 0.0, y_hi = 0.0;  // mm, the rotor's (and the strip's) extent
-  std::vector<BladePlace> blades;
+  double y_lo = 0.0, y_hi = 0.0;   // mm, the rotor's (and the strip's) extent
+  std::vector<BladePlace> blades;  // the strip's (or the whole rotor's) own
+  // The strip only: the neighbours' blades copied into its parts past the seams.
+  std::vector<BladePlace> copies;
   std::vector<double> shovel_y;  // mm, the shovels' mid-planes
   LinkPart frame, rotor;
 };

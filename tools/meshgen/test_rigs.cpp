@@ -113,6 +113,31 @@ std::string tine_urdf(const Rigs& r, const LinkPart& tine, const std::string& na
   return o.str();
 }
 
+// Three of the 100 mm tines on one frame, `spacing` mm apart across travel: the walled
+// reference for a periodic strip `spacing` wide with one tine (docs/physics-mesh.md,
+// "Periodic beds").
+std::string tine_row_urdf(const Rigs& r, double spacing) {
+  std::ostringstream o;
+  o << header("Three flat vertical tines (" + num(r.s.tine_width) + " mm wide, as tine.urdf) " +
+              num(spacing) +
+              " mm apart across travel, on one frame.\n"
+              "     Links 'tine_1', 'tine_2' (the middle one, under the frame's origin) and\n"
+              "     'tine_3' at y = -" +
+              num(spacing) + ", 0, +" + num(spacing) +
+              " mm, fixed to the root 'frame'; lower edges at z = 0.")
+    << "<robot name=\"tine_row\">\n";
+  link_xml(o, r.tine_frame, "../../" + kRigMeshDir + "tine_frame.stl");
+  for (int k = 1; k <= 3; ++k) {
+    LinkPart t = r.tine;
+    t.name = "tine_" + std::to_string(k);
+    link_xml(o, t, "../../" + kRigMeshDir + "tine.stl");
+    joint_xml(o, t.name + "_mount", "fixed", "frame", t.name,
+              Vec3(0.0, (k - 2) * spacing * 1e-3, 0.0), 0.0, "");
+  }
+  o << "</robot>\n";
+  return o.str();
+}
+
 std::string press_urdf(const Rigs& r) {
   const RigSizes& s = r.s;
   const double bottom = r.roller_z - s.roller_r * 1e-3;
@@ -195,6 +220,7 @@ std::map<std::string, std::string> generate_rigs() {
   files[kUrdfDir + "tine.urdf"] = tine_urdf(r, r.tine, "tine", "tine.stl", r.s.tine_width);
   files[kUrdfDir + "tine_50mm.urdf"] =
       tine_urdf(r, r.tine_50mm, "tine_50mm", "tine_50mm.stl", 50.0);
+  files[kUrdfDir + "tine_row_200mm.urdf"] = tine_row_urdf(r, 200.0);
   files[kUrdfDir + "press_roller.urdf"] = press_urdf(r);
   files[kUrdfDir + "block.urdf"] = block_urdf(r);
   files[kUrdfDir + "wheel.urdf"] = wheel_urdf(r);

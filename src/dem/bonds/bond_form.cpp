@@ -55,10 +55,19 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
   // Any pair closer than the cut-off lies in the same or an adjacent cell.
   const double cell =
       std::max(std::min(2.0 * r_max + reach.max_gap, reach.max_distance), 1e-3 * r_max);
+  // A periodic bed (periodic.h): the y cells span the period in whole cells of at least
+  // `cell`, and the search wraps round it.
+  const Periodic& per = s.nl.periodic;
+  const double cell_y = per.on ? per.len / std::max(1.0, std::floor(per.len / cell)) : cell;
+  if (per.on) lo.y() = per.lo;
   const Vec3 span = (hi - lo) / cell;
-  const std::uint64_t gy = static_cast<std::uint64_t>(span.y()) + 1;
+  const std::uint64_t gy = per.on ? static_cast<std::uint64_t>(std::llround(per.len / cell_y))
+                                  : static_cast<std::uint64_t>(span.y()) + 1;
   const std::uint64_t gz = static_cast<std::uint64_t>(span.z()) + 1;
   auto coord = [&](std::uint32_t i, int axis) {
+    if (axis == 1 && per.on)
+      return std::min(static_cast<std::int64_t>((per.wrap(s.y[i]) - lo.y()) / cell_y),
+                      static_cast<std::int64_t>(gy) - 1);
     const double c[3] = {s.x[i], s.y[i], s.z[i]};
     return static_cast<std::int64_t>((c[axis] - lo[axis]) / cell);
   };
@@ -84,16 +93,19 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
     for (std::int64_t ax = cx - 1; ax <= cx + 1; ++ax)
       for (std::int64_t ay = cy - 1; ay <= cy + 1; ++ay)
         for (std::int64_t az = cz - 1; az <= cz + 1; ++az) {
-          if (ax < 0 || ay < 0 || az < 0 || ax >= gx || ay >= static_cast<std::int64_t>(gy) ||
+          const auto ny = static_cast<std::int64_t>(gy);
+          const std::int64_t wy = per.on ? (ay + ny) % ny : ay;
+          if (ax < 0 || wy < 0 || az < 0 || ax >= gx || wy >= ny ||
               az >= static_cast<std::int64_t>(gz))
             continue;
-          const std::uint64_t k = key(ax, ay, az);
+          const std::uint64_t k = key(ax, wy, az);
           auto it = std::lower_bound(cells.begin(), cells.end(), std::make_pair(k, 0u));
           for (; it != cells.end() && it->first == k; ++it) {
             const std::uint32_t j = it->second;
             // Each unordered pair once: from the particle with the smaller id.
             if (s.id[j] <= s.id[i]) continue;
-            const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], dz = s.z[j] - s.z[i];
+            const double dx = s.x[j] - s.x[i], dy = per.dy(s.y[j] - s.y[i]);
+            const double dz = s.z[j] - s.z[i];
             const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
             if (!(dist - s.radius[i] - s.radius[j] < reach.max_gap && dist < reach.max_distance))
               continue;
@@ -107,6 +119,8 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
   }
   if (found.empty()) return 0;
   std::sort(found.begin(), found.end());
+  // Under three y cells a wrapped column is met twice: each pair once.
+  found.erase(std::unique(found.begin(), found.end()), found.end());
 
   std::size_t kind = 0;
   while (kind < bonds.params.size() && !same(bonds.params[kind], p)) ++kind;
@@ -122,7 +136,7 @@ std::size_t form_bonds(const State& s, Bonds& bonds, const BondParams& p,
     bonds.id_b.push_back(s.id[j]);
     bonds.kind.push_back(static_cast<std::uint16_t>(kind));
     BondHistory h;
-    const double d[3] = {s.x[j] - s.x[i], s.y[j] - s.y[i], s.z[j] - s.z[i]};
+    const double d[3] = {s.x[j] - s.x[i], per.dy(s.y[j] - s.y[i]), s.z[j] - s.z[i]};
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     for (int c = 0; c < 3; ++c) h.n[c] = d[c] / len;
     bonds.history.push_back(h);

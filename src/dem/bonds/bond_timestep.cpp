@@ -60,7 +60,7 @@ BondStiffness::BondStiffness(const State& s, const Bonds& bonds) {
     Link l;
     l.a = number[ia];
     l.b = number[ib];
-    const double d[3] = {s.x[ib] - s.x[ia], s.y[ib] - s.y[ia], s.z[ib] - s.z[ia]};
+    const double d[3] = {s.x[ib] - s.x[ia], s.nl.periodic.dy(s.y[ib] - s.y[ia]), s.z[ib] - s.z[ia]};
     const double len = std::sqrt(dot(d, d));
     for (int k = 0; k < 3; ++k) l.n[k] = d[k] / len;
     // Lever arms as the bond law: l_k = R_k - ov/2, ov = R_a + R_b - L.

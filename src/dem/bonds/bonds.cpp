@@ -73,6 +73,7 @@ struct BondArrays {
   BondHistory* history;
   BondLoad* load;
   std::uint8_t* intact;
+  Periodic per;
   BondArrays(State& s, Bonds& b)
       : p(s),
         ia(b.ia.data()),
@@ -80,7 +81,8 @@ struct BondArrays {
         kind(b.kind.data()),
         history(b.history.data()),
         load(b.load.data()),
-        intact(b.intact.data()) {}
+        intact(b.intact.data()),
+        per(s.nl.periodic) {}
 };
 
 // Bonds are updated in batches of kBatch: gathered into plain arrays, updated by one loop
@@ -116,7 +118,7 @@ template <bool Damped, bool Uniform>
   for (int k = 0; k < count; ++k) {
     const std::uint32_t i = a.ia[b0 + k], j = a.ib[b0 + k];
     t.dx[k] = a.p.x[j] - a.p.x[i];
-    t.dy[k] = a.p.y[j] - a.p.y[i];
+    t.dy[k] = a.per.dy_near(a.p.y[j] - a.p.y[i]);
     t.dz[k] = a.p.z[j] - a.p.z[i];
     t.vax[k] = a.p.vx[i];
     t.vay[k] = a.p.vy[i];
@@ -237,7 +239,7 @@ TILTH_DEM_CLONES void update_range(const BondArrays& a, const BondConstants* kc,
 inline BondKinematics kinematics(const State& s, std::uint32_t a, std::uint32_t b) {
   BondKinematics k;
   k.d[0] = s.x[b] - s.x[a];
-  k.d[1] = s.y[b] - s.y[a];
+  k.d[1] = s.nl.periodic.dy(s.y[b] - s.y[a]);
   k.d[2] = s.z[b] - s.z[a];
   k.va[0] = s.vx[a];
   k.va[1] = s.vy[a];

@@ -100,7 +100,8 @@ void exchange_liquid(const Model& model, State& s) {
         const std::uint32_t j = nl.nbr[p];
         const bool li = s.material[i] == lm, lj = s.material[j] == lm;
         if (li && lj) continue;
-        const double dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], dz = s.z[j] - s.z[i];
+        const double dx = s.x[j] - s.x[i], dy = s.nl.periodic.dy(s.y[j] - s.y[i]);
+        const double dz = s.z[j] - s.z[i];
         const double rs = s.radius[i] + s.radius[j];
         // Contact is detected on the solid cores (the film does not widen them).
         if (dx * dx + dy * dy + dz * dz >= rs * rs) continue;

@@ -62,8 +62,19 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
   const std::size_t dims[3] = {nl.gx, nl.gy, nl.gz};
   std::size_t c0[3], c1[3];
   mw.candidates.clear();
+  mw.image_y.clear();
+  // A periodic bed (periodic.h): each particle meets the part once, through its image
+  // nearest the part's middle in y. A part that runs across the seam is built with its
+  // neighbours' copies out past both seams (docs/physics-mesh.md, "Periodic beds").
+  const Periodic& per = model.periodic();
+  const double mid_y = 0.5 * (lo.y() + hi.y());
   bool outside = false;
   for (int a = 0; a < 3; ++a) {
+    if (a == 1 && per.on) {
+      c0[a] = 0;
+      c1[a] = dims[a] - 1;
+      continue;
+    }
     const double l = (qlo[a] - nl.grid_lo[a]) / nl.cell;
     const double h = (qhi[a] - nl.grid_lo[a]) / nl.cell;
     if (h < 0.0 || l >= static_cast<double>(dims[a])) outside = true;
@@ -77,10 +88,12 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
           const std::size_t c = (ix * nl.gy + iy) * nl.gz + iz;
           for (std::uint32_t i = nl.cell_start[c]; i < nl.cell_start[c + 1]; ++i) {
             const double ri = s.radius[i];
-            if (s.x[i] < lo.x() - ri || s.y[i] < lo.y() - ri || s.z[i] < lo.z() - ri ||
-                s.x[i] > hi.x() + ri || s.y[i] > hi.y() + ri || s.z[i] > hi.z() + ri)
+            const double yi = per.on ? mid_y + per.dy(s.y[i] - mid_y) : s.y[i];
+            if (s.x[i] < lo.x() - ri || yi < lo.y() - ri || s.z[i] < lo.z() - ri ||
+                s.x[i] > hi.x() + ri || yi > hi.y() + ri || s.z[i] > hi.z() + ri)
               continue;
             mw.candidates.push_back(i);
+            mw.image_y.push_back(yi);
           }
         }
   const auto nc = static_cast<std::ptrdiff_t>(mw.candidates.size());
@@ -114,7 +127,7 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
     for (std::ptrdiff_t q = 0; q < nc; ++q) {
       const std::uint32_t i = mw.candidates[static_cast<std::size_t>(q)];
       const double ri = s.radius[i];
-      const Vec3 centre(s.x[i], s.y[i], s.z[i]);
+      const Vec3 centre(s.x[i], mw.image_y[static_cast<std::size_t>(q)], s.z[i]);
       std::size_t n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer);
       if (n_hit > t.buffer.size()) {
         t.buffer.resize(2 * n_hit);

@@ -43,6 +43,7 @@ struct MeshWalls {
   };
   std::vector<PerThread> threads;
   std::vector<std::uint32_t> candidates;  // particles in a mesh's bounding box
+  std::vector<double> image_y;            // m, y of each candidate's image (periodic.h)
   // Per candidate: force on the mesh (3), torque about torque_point (3), contacts (1).
   std::vector<double> sums;
 

@@ -1,14 +1,17 @@
 // Cell-grid neighbour lists with spatial sorting (see neighbour.h).
 #include "dem/neighbour/neighbour.h"
 
-#include "dem/clumps/clump_motion.h"
-#include "dem/liquid/liquid.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
+#include <fmt/format.h>
 #include <omp.h>
+
+#include "core/error.h"
+#include "dem/clumps/clump_motion.h"
+#include "dem/liquid/liquid.h"
 
 namespace tilth::dem {
 
@@ -110,7 +113,7 @@ void save_history(State& s) {
 }
 
 // new_of_old: index before the rebuild -> index after it, or kNone (removed).
-void restore_history(State& s, const std::uint32_t* new_of_old) {
+void restore_history(State& s, const std::uint32_t* new_of_old, bool periodic) {
   NeighbourList& nl = s.nl;
   // Raw pointers: the stores into the history would otherwise make the compiler reload
   // every vector's data pointer in the loop.
@@ -150,14 +153,27 @@ void restore_history(State& s, const std::uint32_t* new_of_old) {
       std::swap(i, j);
       sign = -1.0;
     }
+    bool found = false;
     for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
       if (nbr[k] == j) {
         sp[3 * k] = sign * h[0];
         sp[3 * k + 1] = sign * h[1];
         sp[3 * k + 2] = sign * h[2];
+        found = true;
         break;
       }
     }
+    // A pair across a periodic seam sits in the row of the particle whose cell scanned it,
+    // which may be the larger index (its history then has the other sign).
+    if (!found && periodic)
+      for (std::uint32_t k = row[j]; k < row[j + 1]; ++k) {
+        if (nbr[k] == i) {
+          sp[3 * k] = -sign * h[0];
+          sp[3 * k + 1] = -sign * h[1];
+          sp[3 * k + 2] = -sign * h[2];
+          break;
+        }
+      }
   }
 }
 
@@ -166,7 +182,7 @@ void restore_history(State& s, const std::uint32_t* new_of_old) {
 // retired them), keeping the order of the rest; kept[i] gets the new index of particle i, or
 // kNone.
 void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& kept) {
-  const Box& d = model.domain();
+  const Box& d = model.keep_box();
   const std::size_t before = s.n;
   const bool wet = !s.liquid.empty();
   kept.resize(before);
@@ -206,6 +222,29 @@ void remove_outside(const Model& model, State& s, std::vector<std::uint32_t>& ke
     drop_clumps(s, clump_out);
   }
   s.retire.clear();
+}
+
+// Brings every particle back into the periodic y range: a free particle by itself, a clump
+// as a whole (its centre into the range, its members moved with it, so members may lie
+// past the seam: the grid and the pair kernels take y modulo the period).
+void wrap_periodic(const Periodic& per, State& s) {
+  std::vector<double> shift_of_body;
+  if (!s.body.empty()) {
+    Clumps& cl = s.clumps;
+    shift_of_body.assign(cl.next_id, 0.0);
+    for (std::size_t c = 0; c < cl.size(); ++c) {
+      const double k = per.periods(cl.x[c].y());
+      if (k == 0.0) continue;
+      shift_of_body[cl.id[c]] = k * per.len;
+      cl.x[c].y() -= k * per.len;
+    }
+  }
+  for (std::size_t i = 0; i < s.n; ++i) {
+    if (!s.body.empty() && s.body[i] != kNone)
+      s.y[i] -= shift_of_body[s.body[i]];
+    else
+      s.y[i] -= per.len * per.periods(s.y[i]);
+  }
 }
 
 // Drops the pairs of two members of one clump from the list (they are one rigid body).
@@ -251,7 +290,10 @@ bool displacement_exceeds_skin(const NeighbourList& nl, double max_disp2) {
 
 void rebuild_neighbours(const Model& model, State& s) {
   NeighbourList& nl = s.nl;
+  const Periodic& per = model.periodic();
+  nl.periodic = per;
   save_history(s);
+  if (per.on) wrap_periodic(per, s);
   // index_of_id serves as scratch: index before the rebuild -> index after the removal.
   remove_outside(model, s, nl.index_of_id);
   const std::size_t n = s.n;
@@ -300,11 +342,27 @@ void rebuild_neighbours(const Model& model, State& s) {
   // otherwise make a huge, empty grid).
   std::size_t gx = 0, gy = 0, gz = 0;
   const std::size_t cell_limit = std::max<std::size_t>(8 * n, 1u << 16);
+  if (per.on) {
+    // The grid spans the period exactly in y, in whole cells; the stencil wraps, and finds
+    // each pair once only with three cells or more across.
+    if (per.len < 3.0 * cell)
+      throw InputError({}, fmt::format("dem: the periodic width {:g} m is less than three "
+                                       "neighbour cells (3 x {:g} m: the largest particle's "
+                                       "diameter and the skin); widen the bed",
+                                       per.len, cell));
+    lo.y() = per.lo;
+    hi.y() = per.lo + per.len;
+  }
   for (;;) {
+    if (per.on) {
+      gy = static_cast<std::size_t>(per.len / cell);
+      cell = per.len / static_cast<double>(gy);
+    } else {
+      gy = static_cast<std::size_t>((hi.y() - lo.y()) / cell) + 1;
+    }
     gx = static_cast<std::size_t>((hi.x() - lo.x()) / cell) + 1;
-    gy = static_cast<std::size_t>((hi.y() - lo.y()) / cell) + 1;
     gz = static_cast<std::size_t>((hi.z() - lo.z()) / cell) + 1;
-    if (gx * gy * gz <= cell_limit) break;
+    if (gx * gy * gz <= cell_limit || (per.on && gy <= 3)) break;
     cell *= 1.25;
   }
   nl.cell = cell;
@@ -329,7 +387,9 @@ void rebuild_neighbours(const Model& model, State& s) {
 #pragma omp parallel for schedule(static) if (np >= 4096)
     for (std::ptrdiff_t i = 0; i < np; ++i) {
       auto ix = std::min(static_cast<std::size_t>((px[i] - lx) * inv), gx - 1);
-      auto iy = std::min(static_cast<std::size_t>((py[i] - ly) * inv), gy - 1);
+      // Clump members may lie past the periodic seam: binned by their image in the range.
+      const double yy = per.on ? per.wrap(py[i]) : py[i];
+      auto iy = std::min(static_cast<std::size_t>((yy - ly) * inv), gy - 1);
       auto iz = std::min(static_cast<std::size_t>((pz[i] - lz) * inv), gz - 1);
       co[i] = static_cast<std::uint32_t>((ix * gy + iy) * gz + iz);
     }
@@ -406,7 +466,9 @@ void rebuild_neighbours(const Model& model, State& s) {
             hi_j[nc++] = cs[(ix * gy + iy) * gz + z1];
             for (int d = 0; d < 4; ++d) {
               const std::size_t jx = ix + (d == 0 ? 0 : 1);
-              const std::ptrdiff_t jy = static_cast<std::ptrdiff_t>(iy) + (d == 0 ? 1 : d - 2);
+              std::ptrdiff_t jy = static_cast<std::ptrdiff_t>(iy) + (d == 0 ? 1 : d - 2);
+              if (per.on)
+                jy = (jy + static_cast<std::ptrdiff_t>(gy)) % static_cast<std::ptrdiff_t>(gy);
               if (jx >= gx || jy < 0 || jy >= static_cast<std::ptrdiff_t>(gy)) continue;
               const std::size_t col = (jx * gy + static_cast<std::size_t>(jy)) * gz;
               lo_j[nc] = cs[col + z0];
@@ -423,13 +485,23 @@ void rebuild_neighbours(const Model& model, State& s) {
               rs[i] = static_cast<std::uint32_t>(cnt);
               const double xi = px[i], yi = py[i], zi = pz[i], ri = pr[i] + skin;
               lo_j[0] = i + 1;
-              for (int f = 0; f < nc; ++f)
-                for (auto j = static_cast<std::uint32_t>(lo_j[f]); j < hi_j[f]; ++j) {
-                  const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
-                  const double cut = ri + pr[j];
-                  out[cnt] = j;  // branch-free: the slot counts only if within the cut-off
-                  cnt += dx * dx + dy * dy + dz * dz < cut * cut ? 1u : 0u;
-                }
+              // Branch-free: the slot counts only if within the cut-off. The image's two
+              // compares only in a periodic bed (2.7 % of the dense bed's step otherwise).
+              auto scan = [&](auto wrap) __attribute__((always_inline)) {
+                for (int f = 0; f < nc; ++f)
+                  for (auto j = static_cast<std::uint32_t>(lo_j[f]); j < hi_j[f]; ++j) {
+                    const double dx = px[j] - xi, dz = pz[j] - zi;
+                    double dy = py[j] - yi;
+                    if constexpr (decltype(wrap)::value) dy = per.dy_near(dy);
+                    const double cut = ri + pr[j];
+                    out[cnt] = j;
+                    cnt += dx * dx + dy * dy + dz * dz < cut * cut ? 1u : 0u;
+                  }
+              };
+              if (per.on)
+                scan(std::true_type{});
+              else
+                scan(std::false_type{});
             }
           }
       buf.resize(cnt);
@@ -519,7 +591,7 @@ void rebuild_neighbours(const Model& model, State& s) {
   nl.wsy.assign(nl.wall_p.size(), 0.0);
   nl.wsz.assign(nl.wall_p.size(), 0.0);
 
-  restore_history(s, nl.index_of_id.data());
+  restore_history(s, nl.index_of_id.data(), model.periodic().on);
 
   nl.x0.resize(n);
   nl.y0.resize(n);

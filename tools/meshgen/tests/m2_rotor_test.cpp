@@ -161,12 +161,47 @@ TEST(M2Rotor, TheStripIsTheWholeRotorsPieceAndTilesWithItsPeriod) {
         });
     EXPECT_TRUE(repeats) << b.kind << " at " << b.y;
   }
-  // The strip's meshes stay within its y range, so that its images only touch.
-  for (const LinkPart* p : {&strip.rotor, &strip.frame})
+}
+
+TEST(M2Rotor, TheStripsPartsRunPastItsSeamsWithTheirNeighboursBlades) {
+  // A periodic bed meets a part through each particle's image nearest the part's middle
+  // (dem/periodic.h): the strip's parts must be centred on the strip and hold every blade
+  // of the periodic rotor within a particle's reach (25 mm: M2's 6 mm straw spheres and
+  // their skin, doubled) of the seams, whole.
+  const M2Machine strip = build_m2_machine(M2Extent::strip);
+  const double period = strip.y_hi - strip.y_lo, mid = 0.5 * (strip.y_lo + strip.y_hi);
+  for (const LinkPart* p : {&strip.rotor, &strip.frame}) {
+    double lo = 1e9, hi = -1e9;
     for (const Vec3& v : p->mesh.vertices) {
-      EXPECT_GE(v.y(), strip.y_lo - 1e-9) << p->name;
-      EXPECT_LE(v.y(), strip.y_hi + 1e-9) << p->name;
+      lo = std::min(lo, v.y());
+      hi = std::max(hi, v.y());
     }
+    EXPECT_NEAR(0.5 * (lo + hi), mid, 1e-9) << p->name;
+    EXPECT_GE(hi - lo, period + 2 * 25.0) << p->name;
+  }
+  std::vector<BladePlace> have = strip.blades;
+  have.insert(have.end(), strip.copies.begin(), strip.copies.end());
+  int needed = 0;
+  for (const BladePlace& b : strip.blades)
+    for (double shift : {-period, period}) {
+      const double y = b.y + shift;
+      const double w = std::string(b.kind) == "straight" ? 3.5
+                       : std::string(b.kind) == "deep"   ? 45.0
+                                                         : 65.0;
+      const double y0 = std::min(y - 3.5, y + b.bend * w), y1 = std::max(y + 3.5, y + b.bend * w);
+      if (y1 < strip.y_lo - 25.0 || y0 > strip.y_hi + 25.0) continue;
+      ++needed;
+      const bool found = std::any_of(have.begin(), have.end(), [&](const BladePlace& o) {
+        return std::string(o.kind) == b.kind && std::abs(o.y - y) < 1e-9 && o.bend == b.bend &&
+               std::abs(o.phase_deg - b.phase_deg) < 1e-9;
+      });
+      EXPECT_TRUE(found) << b.kind << " copy at " << y;
+    }
+  EXPECT_EQ(needed, 3);  // the two deep left-hand blades past 325 mm, a shallow one below 75
+  // The link's mass is the strip's own, not its margins'.
+  const M2Machine whole = build_m2_machine(M2Extent::whole);
+  EXPECT_LT(strip.rotor.mp.mass, 0.13 * whole.rotor.mp.mass);
+  EXPECT_GT(strip.rotor.mp.mass, 0.10 * whole.rotor.mp.mass);
 }
 
 TEST(M2Shovel, ItsFrontArcIsConcentricAndTenMillimetresClearOfTheDeepBlades) {

@@ -340,10 +340,24 @@ TEST(RigStl, ExtentsScenesRelyOn) {
   EXPECT_NEAR(max_coord(roller, 1) - min_coord(roller, 1), 400.0, 1e-4);
 }
 
+TEST(RigGenerator, TheTineRowHasThreeTines200MillimetresApart) {
+  // The walled reference of the periodic strip (docs/physics.md, "Periodic beds").
+  const auto m = urdf::parseURDFFile(kRoot + "models/rigs/tine_row_200mm.urdf");
+  ASSERT_TRUE(m);
+  for (int k = 1; k <= 3; ++k) {
+    const auto j = m->getJoint("tine_" + std::to_string(k) + "_mount");
+    ASSERT_TRUE(j) << k;
+    EXPECT_EQ(j->type, urdf::Joint::FIXED);
+    EXPECT_NEAR(j->parent_to_joint_origin_transform.position.y, 0.2 * (k - 2), 1e-12);
+    EXPECT_EQ(j->parent_to_joint_origin_transform.position.z, 0.0);
+    EXPECT_TRUE(m->getLink("tine_" + std::to_string(k)));
+  }
+}
+
 TEST(RigGenerator, DeterministicAndEqualToCommittedFiles) {
   const auto first = generate_rigs();
   const auto second = generate_rigs();
-  EXPECT_EQ(first.size(), 14u);
+  EXPECT_EQ(first.size(), 15u);
   for (const auto& [rel, bytes] : first) {
     EXPECT_EQ(bytes, second.at(rel)) << rel;
     EXPECT_TRUE(slurp(kRoot + rel) == bytes) << rel << " differs from the generator";
