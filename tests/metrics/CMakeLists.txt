@@ -1,2 +1,2 @@
-tilth_add_test(metrics_test mixing_index_test.cpp throwing_test.cpp)
+tilth_add_test(metrics_test mixing_index_test.cpp throwing_test.cpp seedbed_test.cpp)
 target_link_libraries(metrics_test PRIVATE tilth_metrics)

@@ -1,0 +1,134 @@
+// SPEC M2's straw-on-surface, burying rate, flatness and clod metrics (seedbed.h).
+#include "metrics/seedbed.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <unordered_set>
+
+namespace tilth::metrics {
+
+double straw_on_surface(const Particles& p, std::span<const std::int64_t> piece,
+                        std::span<const std::uint8_t> is_straw, const Rect& s, double pixel) {
+  const int nx = std::max(1, static_cast<int>(std::lround((s.x1 - s.x0) / pixel)));
+  const int ny = std::max(1, static_cast<int>(std::lround((s.y1 - s.y0) / pixel)));
+  const double px = (s.x1 - s.x0) / nx, py = (s.y1 - s.y0) / ny;
+  std::vector<double> top(static_cast<std::size_t>(nx) * ny,
+                          -std::numeric_limits<double>::infinity());
+  std::vector<long> owner(top.size(), -1);
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const double r = p.radius[i];
+    // The pixels whose centres the sphere's disc covers.
+    const int x0 = std::max(0, static_cast<int>(std::floor((p.x[i] - r - s.x0) / px - 0.5)));
+    const int x1 = std::min(nx - 1, static_cast<int>(std::ceil((p.x[i] + r - s.x0) / px - 0.5)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((p.y[i] - r - s.y0) / py - 0.5)));
+    const int y1 = std::min(ny - 1, static_cast<int>(std::ceil((p.y[i] + r - s.y0) / py - 0.5)));
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix) {
+        const double dx = s.x0 + (ix + 0.5) * px - p.x[i];
+        const double dy = s.y0 + (iy + 0.5) * py - p.y[i];
+        const double d2 = r * r - dx * dx - dy * dy;
+        if (d2 < 0.0) continue;
+        const double h = p.z[i] + std::sqrt(d2);
+        const auto k = static_cast<std::size_t>(iy) * nx + ix;
+        if (h > top[k]) top[k] = h, owner[k] = static_cast<long>(i);
+      }
+  }
+  std::unordered_set<std::int64_t> seen;
+  for (long o : owner)
+    if (o >= 0 && is_straw[static_cast<std::size_t>(o)])
+      seen.insert(piece[static_cast<std::size_t>(o)]);
+  // The pieces are cut at the sample's edges: their spheres inside it count.
+  double mass = 0.0;
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    if (is_straw[i] && s.contains(p.x[i], p.y[i]) && seen.count(piece[i])) mass += p.mass[i];
+  return mass;
+}
+
+double burying_rate(double before, double after) {
+  return before > 0.0 ? (before - after) / before : std::numeric_limits<double>::quiet_NaN();
+}
+
+double surface_flatness(const std::vector<std::vector<double>>& lines) {
+  if (lines.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (const auto& h : lines) {
+    if (h.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+    const double mean = std::accumulate(h.begin(), h.end(), 0.0) / static_cast<double>(h.size());
+    double ss = 0.0;
+    for (double v : h) ss += (v - mean) * (v - mean);
+    sum += std::sqrt(ss / static_cast<double>(h.size() - 1));
+  }
+  return sum / static_cast<double>(lines.size());
+}
+
+double surface_height_at(const Particles& p, double x, double y) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const double dx = x - p.x[i], dy = y - p.y[i], r = p.radius[i];
+    const double d2 = r * r - dx * dx - dy * dy;
+    if (d2 >= 0.0) top = std::max(top, p.z[i] + std::sqrt(d2));
+  }
+  return std::isfinite(top) ? top : std::numeric_limits<double>::quiet_NaN();
+}
+
+ClodSizes clods(const Particles& p, std::span<const std::uint32_t> in_sample,
+                std::span<const std::pair<std::uint32_t, std::uint32_t>> bonds, double sieve,
+                double period_y) {
+  // Sample-local numbering; bonds with an end outside the sample are cut.
+  constexpr std::uint32_t kOut = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> local(p.x.size(), kOut);
+  for (std::uint32_t k = 0; k < in_sample.size(); ++k) local[in_sample[k]] = k;
+  const std::size_t n = in_sample.size();
+  std::vector<std::vector<std::uint32_t>> adj(n);
+  for (const auto& [a, b] : bonds) {
+    if (local[a] == kOut || local[b] == kOut) continue;
+    adj[local[a]].push_back(local[b]);
+    adj[local[b]].push_back(local[a]);
+  }
+  auto dy_image = [period_y](double d) {
+    return period_y > 0.0 ? d - period_y * std::nearbyint(d / period_y) : d;
+  };
+  ClodSizes out;
+  std::vector<std::uint8_t> done(n, 0);
+  std::vector<double> uy(n);  // y unwrapped along the clod's bonds (periodic beds)
+  std::vector<std::uint32_t> queue;
+  double fine = 0.0;
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (done[root]) continue;
+    // Breadth-first over the clod: its box and mass, y carried across the seam bond by bond.
+    queue.assign(1, root);
+    done[root] = 1;
+    uy[root] = p.y[in_sample[root]];
+    double lo[3] = {std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    double hi[3] = {-lo[0], -lo[1], -lo[2]};
+    double m = 0.0;
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const std::uint32_t k = queue[q], i = in_sample[k];
+      const double r = p.radius[i], c[3] = {p.x[i], uy[k], p.z[i]};
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], c[a] - r);
+        hi[a] = std::max(hi[a], c[a] + r);
+      }
+      m += p.mass[i];
+      for (std::uint32_t j : adj[k]) {
+        if (done[j]) continue;
+        done[j] = 1;
+        uy[j] = uy[k] + dy_image(p.y[in_sample[j]] - p.y[i]);
+        queue.push_back(j);
+      }
+    }
+    const double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    out.size.push_back(size);
+    out.clod_mass.push_back(m);
+    out.mass += m;
+    if (size < sieve) fine += m;
+  }
+  out.fine_share = out.mass > 0.0 ? fine / out.mass : std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
+
+}  // namespace tilth::metrics
