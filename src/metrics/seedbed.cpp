@@ -73,6 +73,78 @@ double surface_height_at(const Particles& p, double x, double y) {
   return std::isfinite(top) ? top : std::numeric_limits<double>::quiet_NaN();
 }
 
+StrawLayers straw_by_layer(const Particles& p, std::span<const std::uint8_t> is_straw,
+                           const Rect& block, double top, const std::vector<double>& bottoms) {
+  StrawLayers out;
+  out.mass.assign(bottoms.size(), 0.0);
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    if (!is_straw[i] || !block.contains(p.x[i], p.y[i])) continue;
+    const double depth = top - p.z[i];
+    const auto layer = static_cast<std::size_t>(
+        std::upper_bound(bottoms.begin(), bottoms.end(), depth) - bottoms.begin());
+    if (layer < bottoms.size())
+      out.mass[layer] += p.mass[i];
+    else
+      out.below += p.mass[i];
+  }
+  return out;
+}
+
+FertiliserDepth fertiliser_depth(const Particles& p, const Particles& f, double row_y,
+                                 const std::vector<double>& points_x, double half_window,
+                                 double half_band) {
+  FertiliserDepth out;
+  double sum = 0.0;
+  int n = 0;
+  out.shallowest = std::numeric_limits<double>::infinity();
+  out.deepest = -std::numeric_limits<double>::infinity();
+  for (double x : points_x) {
+    const double surface = surface_height_at(p, x, row_y);
+    double d = 0.0;
+    int k = 0;
+    for (std::size_t i = 0; i < f.x.size(); ++i)
+      if (std::abs(f.x[i] - x) <= half_window && std::abs(f.y[i] - row_y) <= half_band)
+        d += surface - f.z[i], ++k;
+    const double depth = k > 0 ? d / k : std::numeric_limits<double>::quiet_NaN();
+    out.depth.push_back(depth);
+    if (!std::isfinite(depth)) continue;
+    sum += depth, ++n;
+    out.shallowest = std::min(out.shallowest, depth);
+    out.deepest = std::max(out.deepest, depth);
+  }
+  if (n == 0) out.shallowest = out.deepest = std::numeric_limits<double>::quiet_NaN();
+  out.mean = n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
+
+TillageDepth tillage_depth(const Particles& start, const Particles& now,
+                           const std::vector<std::pair<double, double>>& points, double half_width,
+                           double moved) {
+  TillageDepth out;
+  for (const auto& [px, py] : points) {
+    const double surface = surface_height_at(start, px, py);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < start.x.size(); ++i) {
+      if (std::abs(start.x[i] - px) > half_width || std::abs(start.y[i] - py) > half_width)
+        continue;
+      const double dx = now.x[i] - start.x[i], dy = now.y[i] - start.y[i],
+                   dz = now.z[i] - start.z[i];
+      if (dx * dx + dy * dy + dz * dz > moved * moved) lowest = std::min(lowest, start.z[i]);
+    }
+    out.depth.push_back(std::isfinite(lowest) ? std::max(0.0, surface - lowest) : 0.0);
+  }
+  const double n = static_cast<double>(out.depth.size());
+  double sum = 0.0;
+  for (double d : out.depth) sum += d;
+  out.mean = n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  double ss = 0.0;
+  for (double d : out.depth) ss += (d - out.mean) * (d - out.mean);
+  const double s = n > 1 ? std::sqrt(ss / (n - 1)) : 0.0;
+  out.stability =
+      out.mean > 0.0 ? (1.0 - s / out.mean) * 100.0 : std::numeric_limits<double>::quiet_NaN();
+  return out;
+}
+
 ClodSizes clods(const Particles& p, std::span<const std::uint32_t> in_sample,
                 std::span<const std::pair<std::uint32_t, std::uint32_t>> bonds, double sieve,
                 double period_y) {

@@ -1,5 +1,6 @@
-// SPEC M2's seedbed metrics that need no machine: the straw on the surface and its burying
-// rate, the surface's flatness, and the soil's fragmentation into clods. Computed from the
+// SPEC M2's seedbed metrics: the straw on the surface and its burying rate, straw by depth
+// layer, fertiliser depth, tillage depth and its stability, the surface's flatness, and the
+// soil's fragmentation into clods. Computed from the
 // particles (positions, radii, masses, which piece or bond joins them); which particles
 // are soil or straw, and where the samples lie, is the caller's (the scene's metric).
 //
@@ -55,6 +56,44 @@ double surface_flatness(const std::vector<std::vector<double>>& heights_per_line
 
 // The surface's height at (x, y): the highest sphere top over the point, or NaN with none.
 double surface_height_at(const Particles& p, double x, double y);
+
+// Straw by depth layer (SPEC M2: a 500 x 500 x 150 mm block, upper 0-50, middle 50-100,
+// lower 100-150 mm): the mass (kg) of the `is_straw` spheres whose centres lie in `block`
+// (from above) by their depth below `top` (the block's surface, m), each sphere by itself
+// (a straw across two layers splits its mass). Spheres above `top` (straw lying on the
+// surface) count to the upper layer; below the last layer they are `below`.
+struct StrawLayers {
+  std::vector<double> mass;  // kg, per layer from the top
+  double below = 0.0;        // kg, deeper than the last layer
+};
+StrawLayers straw_by_layer(const Particles& p, std::span<const std::uint8_t> is_straw,
+                           const Rect& block, double top,
+                           const std::vector<double>& layer_bottoms = {0.05, 0.10, 0.15});
+
+// Fertiliser depth at points of a fertiliser row (SPEC M2: 5 random points per row; the
+// range and the mean): at each point (x, row_y), the mean depth of the fertiliser spheres'
+// centres within `half_window` m along travel and `half_band` m across of it below the
+// surface there (`surface_height_at` of all the spheres `p`); NaN at a point with none.
+struct FertiliserDepth {
+  std::vector<double> depth;                           // m, per point
+  double mean = 0.0, shallowest = 0.0, deepest = 0.0;  // m, over the points that have one
+};
+FertiliserDepth fertiliser_depth(const Particles& p, const Particles& fertiliser, double row_y,
+                                 const std::vector<double>& points_x, double half_window,
+                                 double half_band);
+
+// Tillage depth at points (SPEC M2: 10 points per band; stability U = (1 - s / mean) x 100 %):
+// at each point, the original surface's height there less the lowest starting height of the
+// soil spheres within `half_width` of it (from above) that have moved more than `moved` m
+// from where they started (the bottom of the disturbed layer); 0 where nothing moved.
+struct TillageDepth {
+  std::vector<double> depth;  // m, per point
+  double mean = 0.0;          // m
+  double stability = 0.0;     // %, U; NaN when the mean is 0
+};
+TillageDepth tillage_depth(const Particles& start, const Particles& now,
+                           const std::vector<std::pair<double, double>>& points, double half_width,
+                           double moved);
 
 struct ClodSizes {
   double fine_share = 0.0;              // -, mass share of clods below the sieve; NaN if empty

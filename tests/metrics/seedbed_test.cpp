@@ -95,6 +95,72 @@ TEST(M2Surface, SurfaceHeightIsTheHighestSphereTopOverThePoint) {
   EXPECT_TRUE(std::isnan(surface_height_at(b.view(), 1.0, 1.0)));
 }
 
+TEST(M2Layers, StrawMassByDepthBelowTheSurfaceSphereBySphere) {
+  Bed b;
+  straw(b, 0.0, 0.1, 0.205, 1);  // lying on the surface (top 0.2 m): upper
+  straw(b, 0.0, 0.2, 0.17, 2);   // 30 mm down: upper
+  straw(b, 0.0, 0.3, 0.12, 3);   // 80 mm: middle
+  straw(b, 0.0, 0.4, 0.07, 4);   // 130 mm: lower
+  straw(b, 0.0, 0.45, 0.02, 5);  // 180 mm: below the block
+  // An upright stubble straw from 60 mm down to 0.06 m up: spheres 12 mm apart split by layer.
+  for (int k = 0; k < 11; ++k) b.add(0.3, 0.3, 0.14 + 0.012 * k, kStrawR, 1e-4, 6, true);
+  b.add(0.3, 0.1, 0.12, kSoilR, 5e-4, 7, false);  // soil is not straw
+  const StrawLayers l = straw_by_layer(b.view(), b.straw, {0.0, 0.5, 0.0, 0.5}, 0.2);
+  ASSERT_EQ(l.mass.size(), 3u);
+  // Stubble centres at 140 .. 260 mm up: depths 60 (middle) and 48, 36, ... (upper).
+  EXPECT_NEAR(l.mass[0], (11 + 11 + 10) * 1e-4, 1e-12);
+  EXPECT_NEAR(l.mass[1], (11 + 1) * 1e-4, 1e-12);
+  EXPECT_NEAR(l.mass[2], 11 * 1e-4, 1e-12);
+  EXPECT_NEAR(l.below, 11 * 1e-4, 1e-12);
+  // A block that leaves out the straws at y >= 0.25.
+  const StrawLayers half = straw_by_layer(b.view(), b.straw, {0.0, 0.5, 0.0, 0.25}, 0.2);
+  EXPECT_NEAR(half.mass[0] + half.mass[1] + half.mass[2] + half.below, 22 * 1e-4, 1e-12);
+}
+
+TEST(M2Fertiliser, DepthBelowThePostPassSurfaceAtEachPointItsRangeAndMean) {
+  Bed soil;
+  std::int64_t next = 0;
+  soil_layer(soil, 0.1, next);  // the surface at z = 0.1 m
+  // Fertiliser along the row y = 0.196 (over a sphere's top: the surface there is 0.1 m):
+  // 60 mm deep around x = 0.1, 80 mm around x = 0.3 (two granules at 70 and 90 mm), none
+  // around x = 0.45.
+  Bed f;
+  f.add(0.10, 0.196, 0.04, 0.00185, 1e-5, 0, false);
+  f.add(0.29, 0.196, 0.03, 0.00185, 1e-5, 1, false);
+  f.add(0.31, 0.2, 0.01, 0.00185, 1e-5, 2, false);
+  f.add(0.30, 0.25, 0.09, 0.00185, 1e-5, 3, false);  // 54 mm off the row: not in its band
+  const FertiliserDepth d =
+      fertiliser_depth(soil.view(), f.view(), 0.196, {0.1, 0.3, 0.45}, 0.02, 0.01);
+  ASSERT_EQ(d.depth.size(), 3u);
+  EXPECT_NEAR(d.depth[0], 0.06, 1e-12);
+  EXPECT_NEAR(d.depth[1], 0.08, 1e-12);
+  EXPECT_TRUE(std::isnan(d.depth[2]));
+  EXPECT_NEAR(d.mean, 0.07, 1e-12);
+  EXPECT_NEAR(d.shallowest, 0.06, 1e-12);
+  EXPECT_NEAR(d.deepest, 0.08, 1e-12);
+}
+
+TEST(M2Tillage, DepthIsTheBottomOfTheMovedSoilAndItsStability) {
+  // A column of 4 mm spheres 10 layers deep (tops at 0.08 m) under each of two points; the
+  // top 6 layers moved under the first, the top 4 under the second.
+  Bed start;
+  for (int c = 0; c < 2; ++c)
+    for (int k = 0; k < 10; ++k)
+      start.add(0.1 + 0.2 * c, 0.1, 0.004 + 0.008 * k, kSoilR, 1e-4, 0, false);
+  Bed now = start;
+  for (int k = 4; k < 10; ++k) now.x[static_cast<std::size_t>(k)] += 0.05;
+  for (int k = 6; k < 10; ++k) now.z[static_cast<std::size_t>(10 + k)] += 0.02;
+  const TillageDepth t =
+      tillage_depth(start.view(), now.view(), {{0.1, 0.1}, {0.3, 0.1}}, 0.005, 0.004);
+  ASSERT_EQ(t.depth.size(), 2u);
+  // Lowest moved centre: layer 4 at 0.036 m, layer 6 at 0.052 m; the surface at 0.08 m.
+  EXPECT_NEAR(t.depth[0], 0.044, 1e-12);
+  EXPECT_NEAR(t.depth[1], 0.028, 1e-12);
+  EXPECT_NEAR(t.mean, 0.036, 1e-12);
+  const double s = std::sqrt(2.0) * 0.008;  // two values 0.016 apart
+  EXPECT_NEAR(t.stability, (1.0 - s / 0.036) * 100.0, 1e-9);
+}
+
 TEST(M2Clods, ClustersOfIntactBondsSizedByTheirLongestEdgeAcrossTheSeamToo) {
   Bed b;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> bonds;
