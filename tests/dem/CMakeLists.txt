@@ -9,7 +9,7 @@ tilth_add_test(dem_test model_test.cpp box_test.cpp timestep_test.cpp repose_tes
   clamps/clamp_test.cpp
   drag/air_drag_test.cpp
   liquid/liquid_test.cpp liquid/liquid_parts_test.cpp
-  bed/bed_test.cpp bed/factory_test.cpp)
+  bed/bed_test.cpp bed/factory_test.cpp bed/strew_test.cpp)
 target_link_libraries(dem_test PRIVATE tilth_dem)
 # test_scene.h (shared fixtures) from every subfolder.
 target_include_directories(dem_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -67,9 +67,15 @@ StrewResult strew_clumps(const Model& model, State& s, const StrewFill& fill, do
   const Vec3 lo = fill.region.lo, hi = fill.region.hi;
   res.area = (hi.x() - lo.x()) * (hi.y() - lo.y());
   const auto count = static_cast<std::size_t>(std::llround(fill.mass_per_area * res.area / t.mass));
-  // Every centre keeps the whole clump (its bounding sphere) inside the region.
+  // Every centre keeps the whole clump (its bounding sphere) inside the region; across a
+  // periodic bed whose period the region spans, clumps may lie over the seam instead, and
+  // overlaps are checked with the images (periodic.h).
   const double e = t.extent;
-  if (hi.x() - lo.x() <= 2.0 * e || hi.y() - lo.y() <= 2.0 * e)
+  const Periodic& per = model.periodic();
+  const bool wrap_y =
+      per.on && std::abs(lo.y() - per.lo) < 1e-9 && std::abs(hi.y() - (per.lo + per.len)) < 1e-9;
+  const double ey = wrap_y ? 0.0 : e;
+  if (hi.x() - lo.x() <= 2.0 * e || (!wrap_y && hi.y() - lo.y() <= 2.0 * e))
     throw InputError({}, fmt::format("strew: the region ({:.4g} x {:.4g} m) is narrower than "
                                      "one '{}' clump ({:.4g} m)",
                                      hi.x() - lo.x(), hi.y() - lo.y(), t.name, 2.0 * e));
@@ -90,7 +96,7 @@ StrewResult strew_clumps(const Model& model, State& s, const StrewFill& fill, do
   std::vector<Vec3> at(t.offset.size());
   for (std::size_t k = 0; k < count; ++k) {
     const double x = lo.x() + e + rng.unit() * (hi.x() - lo.x() - 2.0 * e);
-    const double y = lo.y() + e + rng.unit() * (hi.y() - lo.y() - 2.0 * e);
+    const double y = lo.y() + ey + rng.unit() * (hi.y() - lo.y() - 2.0 * ey);
     // Lying: body x (the long axis of a line template) horizontal at a random heading,
     // with a random roll about it. Upright: body x turned onto world z (-90 deg about y),
     // at a random heading. (Draws in sequence: the same stream on every compiler.)
@@ -123,6 +129,10 @@ StrewResult strew_clumps(const Model& model, State& s, const StrewFill& fill, do
       for (std::size_t m = 0; m < t.offset.size() && free; ++m) {
         at[m] = Vec3(x, y, z) + q * t.offset[m];
         free = !grid.overlaps(at[m], t.radius[m]);
+        // Stored spheres lie within a clump's extent of the period: two periods either way
+        // reach every image that can touch.
+        for (int w = -2; w <= 2 && free && wrap_y; ++w)
+          if (w != 0) free = !grid.overlaps(at[m] + Vec3(0.0, w * per.len, 0.0), t.radius[m]);
       }
       if (free) break;
     }
