@@ -391,6 +391,10 @@ std::string urdf_text(const M2Machine& m, const std::string& stem) {
        "(docs/models/m2_rotor.md),\n     "
     << (m.extent == M2Extent::whole ? "the whole width" : "the periodic strip") << ": y "
     << num(m.y_lo) << " .. " << num(m.y_hi) << " mm, " << m.blades.size() << " blades, "
+    << (m.extent == M2Extent::whole ? std::string()
+                                    : "its meshes " + num(kStripMargin) +
+                                          " mm past both seams with the neighbours' "
+                                          "blades (masses: the strip's own),\n     ")
     << m.shovel_y.size() << " shovel(s). Root 'frame': origin on the rotor axis at the\n"
     << "     machine's centre plane, x travel, y left, z up; the soil surface "
     << num(deep_blade().rho_b - lay.depth) << " mm below the axis\n     for the tillage depth "
