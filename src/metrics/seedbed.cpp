@@ -1,4 +1,4 @@
-// SPEC M2's straw-on-surface, burying rate, flatness and clod metrics (seedbed.h).
+// SPEC M2's seedbed metrics (seedbed.h).
 #include "metrics/seedbed.h"
 
 #include <algorithm>
@@ -7,34 +7,14 @@
 #include <numeric>
 #include <unordered_set>
 
+#include "metrics/surface_layer.h"
+
 namespace tilth::metrics {
 
 double straw_on_surface(const Particles& p, std::span<const std::int64_t> piece,
                         std::span<const std::uint8_t> is_straw, const Rect& s, double pixel) {
-  const int nx = std::max(1, static_cast<int>(std::lround((s.x1 - s.x0) / pixel)));
-  const int ny = std::max(1, static_cast<int>(std::lround((s.y1 - s.y0) / pixel)));
-  const double px = (s.x1 - s.x0) / nx, py = (s.y1 - s.y0) / ny;
-  std::vector<double> top(static_cast<std::size_t>(nx) * ny,
-                          -std::numeric_limits<double>::infinity());
-  std::vector<long> owner(top.size(), -1);
-  for (std::size_t i = 0; i < p.x.size(); ++i) {
-    const double r = p.radius[i];
-    // The pixels whose centres the sphere's disc covers.
-    const int x0 = std::max(0, static_cast<int>(std::floor((p.x[i] - r - s.x0) / px - 0.5)));
-    const int x1 = std::min(nx - 1, static_cast<int>(std::ceil((p.x[i] + r - s.x0) / px - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::floor((p.y[i] - r - s.y0) / py - 0.5)));
-    const int y1 = std::min(ny - 1, static_cast<int>(std::ceil((p.y[i] + r - s.y0) / py - 0.5)));
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix) {
-        const double dx = s.x0 + (ix + 0.5) * px - p.x[i];
-        const double dy = s.y0 + (iy + 0.5) * py - p.y[i];
-        const double d2 = r * r - dx * dx - dy * dy;
-        if (d2 < 0.0) continue;
-        const double h = p.z[i] + std::sqrt(d2);
-        const auto k = static_cast<std::size_t>(iy) * nx + ix;
-        if (h > top[k]) top[k] = h, owner[k] = static_cast<long>(i);
-      }
-  }
+  const std::vector<long> owner = top_view_owners(s.x0, s.x1, s.y0, s.y1, pixel, p.x, p.y, p.z,
+                                                  p.radius, [](std::size_t) { return true; });
   std::unordered_set<std::int64_t> seen;
   for (long o : owner)
     if (o >= 0 && is_straw[static_cast<std::size_t>(o)])

@@ -237,26 +237,28 @@ double sine_exponential_radius(double r_a, double tau_a_deg, double k, double th
   return r_a * std::pow(std::sin(tau + k * theta) / std::sin(tau), 1.0 / k);
 }
 
-BladeShape deep_blade() {
-  BladeShape b;
-  b.rho_b = 245.0;                                    // SPEC: R
-  b.rho_a = spiral_start_radius(245.0, 25.4, 150.0);  // SPEC: S, and b = the tillage depth
-  b.c = spiral_coefficient(b.rho_b, 55.0);
-  b.working_width = 45.0;
-  return b;
+namespace {
+
+// A curved blade from SPEC's rule: tip radius R, cutting pitch S at depth b, the spiral
+// ending at the tip with SPEC's 55 deg sliding angle, and its working width (mm).
+BladeShape curved_blade(double R, double S, double b, double working_width) {
+  BladeShape blade;
+  blade.rho_b = R;
+  blade.rho_a = spiral_start_radius(R, S, b);
+  blade.c = spiral_coefficient(R, 55.0);
+  blade.working_width = working_width;
+  return blade;
 }
 
-BladeShape shallow_blade() {
-  BladeShape b;
-  b.rho_b = 210.0;
-  // Why 114.3 mm: SPEC gives no depth for the shallow blade; its published rho_a = 166.4 mm
-  // needs b = 114.3 +/- 0.3 mm (inside the stubble bands' 95-125 mm), the same soil surface
-  // 95 mm below the axis as the deep blade at 150 mm (docs/models/m2_rotor.md).
-  b.rho_a = spiral_start_radius(210.0, 50.8, 114.3);
-  b.c = spiral_coefficient(b.rho_b, 55.0);
-  b.working_width = 65.0;
-  return b;
-}
+}  // namespace
+
+// SPEC: R, S; b = the tillage depth.
+BladeShape deep_blade() { return curved_blade(245.0, 25.4, 150.0, 45.0); }
+
+// Why 114.3 mm: SPEC gives no depth for the shallow blade; its published rho_a = 166.4 mm
+// needs b = 114.3 +/- 0.3 mm (inside the stubble bands' 95-125 mm), the same soil surface
+// 95 mm below the axis as the deep blade at 150 mm (docs/models/m2_rotor.md).
+BladeShape shallow_blade() { return curved_blade(210.0, 50.8, 114.3, 65.0); }
 
 BladeShape straight_blade() {
   BladeShape b;
