@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr char kMagic[8] = {'T', 'I', 'L', 'T', 'H', 'C', 'K', 'P'};
-constexpr std::uint32_t kFormatVersion = 1;
+// Raised whenever what a checkpoint holds changes, so that an older build's checkpoint is
+// refused as such rather than misread (2: the seedbed metrics' start, 2026-12-25).
+constexpr std::uint32_t kFormatVersion = 2;
 
 // Settings a resume may change: how far to run and how often to checkpoint.
 bool may_change(const std::string& key) {
@@ -188,6 +190,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.path = path;
   FramedFile f = read_framed_file(path, kMagic, kFormatVersion, "checkpoint",
                                   "it was written by another tilth build; run the scene again");
+  // Why only this version: a checkpoint is read by the build that wrote it (no converter).
+  if (f.version != kFormatVersion)
+    throw InputError({path}, fmt::format("checkpoint format version {} is an older build's (this "
+                                         "build reads version {}); run the scene again",
+                                         f.version, kFormatVersion));
   c.payload = std::move(f.payload);
   ByteReader in(c.payload, path, "checkpoint");
   c.info = get_info(in);

@@ -254,6 +254,26 @@ TEST_F(M1Unit, TruncatedCorruptOrForeignCheckpointsAreRefused) {
   EXPECT_NE(r.err.find("none of the 2 checkpoints reads back whole"), std::string::npos) << r.err;
 }
 
+// A checkpoint of an older format (an older build's: what Simulation writes has changed
+// since) is refused as such, not misread as a truncated one of this format.
+TEST_F(M1Unit, ACheckpointOfAnOlderFormatIsRefusedAsSuch) {
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  ASSERT_EQ(tilth(run(out.string()) + std::vector<std::string>{"--end", "0.1"}, dir.path()).code,
+            0);
+  for (const auto& e : fs::directory_iterator(out / "checkpoints")) {
+    // The format version follows the 8-byte magic.
+    std::fstream f(e.path(), std::ios::in | std::ios::out | std::ios::binary);
+    const std::uint32_t older = 1;
+    f.seekp(8);
+    f.write(reinterpret_cast<const char*>(&older), sizeof(older));
+  }
+  const Ran r = tilth(resume(out.string()), dir.path());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("checkpoint format version 1 is an older build's"), std::string::npos)
+      << r.err;
+}
+
 // A tmpfs of `bytes` at `dir` (root only): the disk-full and read-only cases need one.
 bool mount_tmpfs(const fs::path& dir, std::size_t bytes, bool read_only) {
   fs::create_directories(dir);
