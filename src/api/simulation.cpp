@@ -18,6 +18,7 @@
 #include "couple/bed_source.h"
 #include "couple/mixing_metric.h"
 #include "couple/mixing_views.h"
+#include "couple/seedbed_metric.h"
 #include "couple/throwing_metric.h"
 #include "render/render_error.h"
 #include "report/run_report.h"
@@ -101,6 +102,17 @@ void add_throwing(const model::Model& m, const couple::Simulation& sim, const fs
   }
 }
 
+// SPEC M2's seedbed metrics (scene metrics.seedbed): summary.json's metrics and, with an
+// output folder, the surface heights, the samples and the tillage depth points as CSV.
+void add_seedbed(const model::Model& m, const couple::Simulation& sim, const fs::path& out,
+                 post::Json& metrics, api::Summary& summary) {
+  const couple::SeedbedResult r =
+      couple::seedbed_of(m, *sim.seedbed_start(), sim.bed(), sim.bonds());
+  couple::add_seedbed_metrics(r, metrics);
+  for (const std::string& w : r.warnings) summary.add_warning(w);
+  if (!out.empty()) couple::write_seedbed_csv(r, out.string());
+}
+
 // metrics.peaks: each signal's largest magnitude over the statistics' rows, and when.
 void add_peaks(const model::Model& m, const couple::Simulation& sim, post::Json& metrics) {
   const std::vector<std::string>& cols = sim.columns();
@@ -142,7 +154,7 @@ fs::path look_copy(const std::string& run) {
 
 // Whether the scene asks for any metric (summary.json `metrics`).
 bool wants_metrics(const scene::MetricsSpec& ms) {
-  return ms.mixing_index || ms.throwing || !ms.peaks.empty();
+  return ms.mixing_index || ms.throwing || ms.seedbed || !ms.peaks.empty();
 }
 
 }  // namespace
@@ -317,6 +329,7 @@ void Simulation::Impl::add_metrics() {
   post::Json metrics = post::Json::object();
   if (m.scene.metrics.mixing_index) add_mixing_index(m, *sim, out, metrics);
   if (m.scene.metrics.throwing && sim->landing()) add_throwing(m, *sim, out, metrics);
+  if (m.scene.metrics.seedbed && sim->seedbed_start()) add_seedbed(m, *sim, out, metrics, *summary);
   add_peaks(m, *sim, metrics);
   summary->set_metrics(metrics);
 }

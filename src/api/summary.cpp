@@ -241,6 +241,11 @@ void Summary::set_resumed(const std::string& path, double time) {
   json_["run"]["resumed_from"] = r;
 }
 
+void Summary::add_warning(const std::string& w) {
+  warnings_.push_back(w);
+  json_["warnings"].push_back(w);
+}
+
 void Summary::mark_metrics_partial(double until, const std::string& why) {
   const double end = model_.scene.time.end;
   post::Json p = post::Json::object();

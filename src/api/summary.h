@@ -36,6 +36,8 @@ class Summary {
   // A change made from the public API during the run (drive speed, a source), said in
   // summary.json's warnings.
   void add_change(const std::string& w) { changes_.push_back(w); }
+  // A warning that comes with the metrics (after set_run): in summary.json's warnings.
+  void add_warning(const std::string& w);
   std::string text() const { return json_.dump(); }
   // What the run should be read with (summary.json `warnings`), also for stderr.
   const std::vector<std::string>& warnings() const { return warnings_; }

@@ -24,7 +24,8 @@ struct RenderOptions {
   std::string output = "bed.png";
   std::string camera = "iso";
   std::string color = "material";
-  std::string slab;  // "nx,ny,nz,lo,hi" (m), empty: everything
+  std::string slab;   // "nx,ny,nz,lo,hi" (m), empty: everything
+  std::string start;  // --color layer: the bed the layers are taken from (empty: this one)
   int width = 1280, height = 720;
 };
 

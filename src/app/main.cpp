@@ -78,6 +78,9 @@ int main(int argc, char** argv) {
   render->add_option("--camera", ropt.camera, "side, top, iso (default) or follow");
   render->add_option("--color", ropt.color, "material (default), kind, speed or layer");
   render->add_option("--slab", ropt.slab, "cut-away: nx,ny,nz,lo,hi in m, e.g. 0,1,0,0.15,0.25");
+  render->add_option("--start", ropt.start,
+                     "with --color layer: the bed file the start layers are taken from (a "
+                     "run's starting bed; default: STATE_FILE itself)");
   render->add_option("--width", ropt.width, "image width in pixels (default 1280)");
   render->add_option("--height", ropt.height, "image height in pixels (default 720)");
   CLI::App* check =

@@ -65,6 +65,12 @@ int render_command(const RenderOptions& opt) {
     materials = std::max(materials, static_cast<int>(bed.material[i]) + 1);
   // A bed file stores material indices, not names: the scene that made it has those.
   for (int m = 0; m < materials; ++m) names.push_back(fmt::format("material {}", m));
+  if (!opt.start.empty()) {
+    if (opt.color != "layer")
+      throw InputError({"--start " + opt.start, 0, 0}, "--start goes with --color layer");
+    // The layers each particle started in, from the run's first bed (by particle id).
+    colouring.layers().remember(dem::load_bed(opt.start));
+  }
   if (bed.n > 0) f.spheres.push_back(colouring.set(bed, opt.color, names));
   if (!opt.slab.empty()) f.slab = parse_slab(opt.slab);
   f.camera = render::camera_preset(preset, render::content_bounds(f),

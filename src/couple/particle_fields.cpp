@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "couple/bed_source.h"
 #include "dem/id_map.h"
 
 namespace tilth::couple {
@@ -10,14 +11,18 @@ namespace tilth::couple {
 void StartLayers::remember(const dem::State& bed) {
   if (!start_z_.empty() || bed.n == 0) return;
   start_z_.assign(bed.next_id, 0.0);
-  start_surface_ = *std::max_element(bed.z.begin(), bed.z.begin() + static_cast<long>(bed.n));
+  // The run's surface (free spheres' tops, 99th percentile): standing stubble, or a sphere
+  // resting high, must not put the whole soil a layer or more down.
+  start_surface_ = surface_height(bed);
   for (std::size_t i = 0; i < bed.n; ++i) start_z_[bed.id[i]] = bed.z[i];
 }
 
 int StartLayers::layer(const dem::State& bed, std::size_t i) const {
   const double z0 = bed.id[i] < start_z_.size() ? start_z_[bed.id[i]] : start_surface_;
+  // Why the floor at 0: what started above the surface (straw on it, stubble standing in it)
+  // is in the top layer, not a layer of its own.
   return static_cast<int>(
-      std::min(static_cast<double>(kDeepest), std::floor((start_surface_ - z0) / kLayer)));
+      std::clamp(std::floor((start_surface_ - z0) / kLayer), 0.0, static_cast<double>(kDeepest)));
 }
 
 std::size_t clump_template_count(const dem::State& bed) {

@@ -12,7 +12,8 @@
 
 namespace tilth::couple {
 
-// SPEC M2's layers: 0-50, 50-100, 100-150 mm below the surface, then deeper (3).
+// SPEC M2's layers: 0-50, 50-100, 100-150 mm below the surface (the bed's, surface_height),
+// then deeper (3); by each particle's centre where it started.
 class StartLayers {
  public:
   static constexpr double kLayer = 0.05;  // m

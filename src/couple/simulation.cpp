@@ -60,6 +60,9 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir,
     : model_(model), bed_(std::move(bed)) {
   if (model.bed && !bed_) throw std::logic_error("a scene with a bed needs its settled state");
   if (bed_) surface0_ = surface_height(*bed_);
+  // The seedbed metrics compare the bed at the end with the bed as it starts.
+  if (bed_ && model.scene.metrics.seedbed)
+    seedbed_start_ = std::make_unique<SeedbedSnapshot>(SeedbedSnapshot::of(*bed_));
   set_up(out_dir, false, 0);
 }
 
@@ -97,6 +100,10 @@ Simulation::Simulation(const model::Model& model, const std::string& out_dir, By
     next_landing_step_ = static_cast<long>(in.get<std::int64_t>());
   }
   if (clamps_) clamps_->read_state(in, *bed_);
+  if (model.scene.metrics.seedbed && bed_) {
+    seedbed_start_ = std::make_unique<SeedbedSnapshot>();
+    seedbed_start_->read(in);
+  }
   if (!at_boundary()) in.fail("was not written between coupling intervals");
 }
 
@@ -123,6 +130,7 @@ void Simulation::write_state(ByteWriter& out) const {
     out.put(static_cast<std::int64_t>(next_landing_step_));
   }
   if (clamps_) clamps_->write_state(out);
+  if (seedbed_start_) seedbed_start_->write(out);
 }
 
 void Simulation::add_wall_by_part(const WallByPart& before) {

@@ -14,6 +14,7 @@
 #include "couple/landing.h"
 #include "couple/link_walls.h"
 #include "couple/paraview_probe.h"
+#include "couple/seedbed_metric.h"
 #include "couple/sources.h"
 #include "couple/wall_clearance.h"
 #include "dem/bonds/bonds.h"
@@ -97,6 +98,8 @@ class Simulation {
   // The landed stalk (metrics.throwing), or nullptr.
   const Landing* landing() const { return landing_.get(); }
   const Clamps* clamps() const { return clamps_.get(); }
+  // The bed as the run started (metrics.seedbed), or nullptr.
+  const SeedbedSnapshot* seedbed_start() const { return seedbed_start_.get(); }
   int frames_written() const { return frames_ ? frames_->written() : 0; }
   int paraview_written() const { return paraview_ ? paraview_->written() : 0; }
   const WallByPart& wall_by_part() const { return wall_; }
@@ -155,6 +158,7 @@ class Simulation {
   std::unique_ptr<ParaviewProbe> paraview_;
   std::unique_ptr<Landing> landing_;  // metrics.throwing
   long next_landing_step_ = 0;
+  std::unique_ptr<SeedbedSnapshot> seedbed_start_;  // metrics.seedbed
   long landing_every_steps_ = 0;
   long next_paraview_step_ = 0;
   long paraview_every_steps_ = 0;

@@ -81,17 +81,22 @@ void Sources::carry_stream(std::size_t k, const mbd::Multibody& machine, double 
   if (!c.placed) {
     c.start = R;
     c.placed = true;
-    // A factory outside the domain would make particles that leave as they are made.
+  }
+  // A factory outside the domain would make particles that leave as they are made. Why at
+  // its start, not the run's: a stream that starts later (SPEC M2's fertiliser, once the
+  // shovel is in the bed) may ride in from outside.
+  if (!c.checked && time + 0.5 * model_.base_dt() >= given.start) {
+    c.checked = true;
     const dem::Box& d = model_.bed->dem->domain();
     if (!d.contains(dem::Box{lo, hi})) {
       const scene::SourceSpec& src = model_.bed->spec.sources[k];
       throw InputError(
           src.where, fmt::format("stream '{}' moves with link '{}' and starts at [{:.4g}, "
-                                 "{:.4g}, {:.4g}] .. [{:.4g}, {:.4g}, {:.4g}] m, not inside the "
-                                 "bed's domain [{:.4g}, {:.4g}, {:.4g}] .. [{:.4g}, {:.4g}, "
-                                 "{:.4g}] m (the bin, 1 m above it)",
+                                 "{:.4g}, {:.4g}] .. [{:.4g}, {:.4g}, {:.4g}] m (t = {:.6g} s), "
+                                 "not inside the bed's domain [{:.4g}, {:.4g}, {:.4g}] .. "
+                                 "[{:.4g}, {:.4g}, {:.4g}] m (the bin, 1 m above it)",
                                  src.name, src.link, lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(),
-                                 d.lo.x(), d.lo.y(), d.lo.z(), d.hi.x(), d.hi.y(), d.hi.z()));
+                                 time, d.lo.x(), d.lo.y(), d.lo.z(), d.hi.x(), d.hi.y(), d.hi.z()));
     }
   }
   // The box stays the region given only while the link does not turn (it is axis-aligned).

@@ -48,9 +48,11 @@ class Sources {
   std::vector<dem::Stream> streams_;
   std::vector<dem::Nozzle> nozzles_;
   // Streams carried by a link (their region and velocity, in the link's frame, are the
-  // model's): the link's orientation when this run (or resume) first placed them.
+  // model's): the link's orientation when this run (or resume) first placed them, and
+  // whether the region was checked inside the domain (at the stream's start).
   struct Carried {
     bool placed = false;
+    bool checked = false;
     Mat3 start = Mat3::Identity();
   };
   std::vector<Carried> carried_;

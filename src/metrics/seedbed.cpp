@@ -43,11 +43,14 @@ double surface_flatness(const std::vector<std::vector<double>>& lines) {
   return sum / static_cast<double>(lines.size());
 }
 
-double surface_height_at(const Particles& p, double x, double y) {
+double surface_height_at(const Particles& p, double x, double y, double foot) {
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.x.size(); ++i) {
     const double dx = x - p.x[i], dy = y - p.y[i], r = p.radius[i];
-    const double d2 = r * r - dx * dx - dy * dy;
+    // The foot's rim touches a sphere whose centre is off the foot by e at sqrt(r^2 - e^2)
+    // above the centre; a centre under the foot is touched at its top.
+    const double e = std::max(0.0, std::sqrt(dx * dx + dy * dy) - foot);
+    const double d2 = r * r - e * e;
     if (d2 >= 0.0) top = std::max(top, p.z[i] + std::sqrt(d2));
   }
   return std::isfinite(top) ? top : std::numeric_limits<double>::quiet_NaN();
@@ -72,37 +75,44 @@ StrawLayers straw_by_layer(const Particles& p, std::span<const std::uint8_t> is_
 
 FertiliserDepth fertiliser_depth(const Particles& p, const Particles& f, double row_y,
                                  const std::vector<double>& points_x, double half_window,
-                                 double half_band) {
-  FertiliserDepth out;
-  double sum = 0.0;
-  int n = 0;
-  out.shallowest = std::numeric_limits<double>::infinity();
-  out.deepest = -std::numeric_limits<double>::infinity();
+                                 double half_band, double foot) {
+  std::vector<double> depth;
   for (double x : points_x) {
-    const double surface = surface_height_at(p, x, row_y);
+    const double surface = surface_height_at(p, x, row_y, foot);
     double d = 0.0;
     int k = 0;
     for (std::size_t i = 0; i < f.x.size(); ++i)
       if (std::abs(f.x[i] - x) <= half_window && std::abs(f.y[i] - row_y) <= half_band)
         d += surface - f.z[i], ++k;
-    const double depth = k > 0 ? d / k : std::numeric_limits<double>::quiet_NaN();
-    out.depth.push_back(depth);
-    if (!std::isfinite(depth)) continue;
-    sum += depth, ++n;
-    out.shallowest = std::min(out.shallowest, depth);
-    out.deepest = std::max(out.deepest, depth);
+    depth.push_back(k > 0 ? d / k : std::numeric_limits<double>::quiet_NaN());
+  }
+  return fertiliser_depth_of(std::move(depth));
+}
+
+FertiliserDepth fertiliser_depth_of(std::vector<double> depth) {
+  FertiliserDepth out;
+  double sum = 0.0;
+  int n = 0;
+  out.shallowest = std::numeric_limits<double>::infinity();
+  out.deepest = -std::numeric_limits<double>::infinity();
+  for (double d : depth) {
+    if (!std::isfinite(d)) continue;
+    sum += d, ++n;
+    out.shallowest = std::min(out.shallowest, d);
+    out.deepest = std::max(out.deepest, d);
   }
   if (n == 0) out.shallowest = out.deepest = std::numeric_limits<double>::quiet_NaN();
   out.mean = n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
+  out.depth = std::move(depth);
   return out;
 }
 
 TillageDepth tillage_depth(const Particles& start, const Particles& now,
                            const std::vector<std::pair<double, double>>& points, double half_width,
-                           double moved) {
-  TillageDepth out;
+                           double moved, double foot) {
+  std::vector<double> depth;
   for (const auto& [px, py] : points) {
-    const double surface = surface_height_at(start, px, py);
+    const double surface = surface_height_at(start, px, py, foot);
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < start.x.size(); ++i) {
       if (std::abs(start.x[i] - px) > half_width || std::abs(start.y[i] - py) > half_width)
@@ -111,8 +121,14 @@ TillageDepth tillage_depth(const Particles& start, const Particles& now,
                    dz = now.z[i] - start.z[i];
       if (dx * dx + dy * dy + dz * dz > moved * moved) lowest = std::min(lowest, start.z[i]);
     }
-    out.depth.push_back(std::isfinite(lowest) ? std::max(0.0, surface - lowest) : 0.0);
+    depth.push_back(std::isfinite(lowest) ? std::max(0.0, surface - lowest) : 0.0);
   }
+  return tillage_depth_of(std::move(depth));
+}
+
+TillageDepth tillage_depth_of(std::vector<double> depth) {
+  TillageDepth out;
+  out.depth = std::move(depth);
   const double n = static_cast<double>(out.depth.size());
   double sum = 0.0;
   for (double d : out.depth) sum += d;

@@ -55,7 +55,10 @@ double burying_rate(double before, double after);
 double surface_flatness(const std::vector<std::vector<double>>& heights_per_line);
 
 // The surface's height at (x, y): the highest sphere top over the point, or NaN with none.
-double surface_height_at(const Particles& p, double x, double y);
+// With a `foot` (m): where a flat horizontal disc of that radius centred over the point,
+// lowered from above, comes to rest (a profile meter's foot, which does not fall into the
+// gaps between the top spheres as a point does).
+double surface_height_at(const Particles& p, double x, double y, double foot = 0.0);
 
 // Straw by depth layer (SPEC M2: a 500 x 500 x 150 mm block, upper 0-50, middle 50-100,
 // lower 100-150 mm): the mass (kg) of the `is_straw` spheres whose centres lie in `block`
@@ -73,18 +76,21 @@ StrawLayers straw_by_layer(const Particles& p, std::span<const std::uint8_t> is_
 // Fertiliser depth at points of a fertiliser row (SPEC M2: 5 random points per row; the
 // range and the mean): at each point (x, row_y), the mean depth of the fertiliser spheres'
 // centres within `half_window` m along travel and `half_band` m across of it below the
-// surface there (`surface_height_at` of all the spheres `p`); NaN at a point with none.
+// surface there (`surface_height_at` of all the spheres `p`, with `foot`); NaN at a point
+// with none.
 struct FertiliserDepth {
   std::vector<double> depth;                           // m, per point
   double mean = 0.0, shallowest = 0.0, deepest = 0.0;  // m, over the points that have one
 };
 FertiliserDepth fertiliser_depth(const Particles& p, const Particles& fertiliser, double row_y,
                                  const std::vector<double>& points_x, double half_window,
-                                 double half_band);
+                                 double half_band, double foot = 0.0);
+// The mean and range of depths per point (NaN points left out), e.g. of several rows.
+FertiliserDepth fertiliser_depth_of(std::vector<double> depth);
 
 // Tillage depth at points (SPEC M2: 10 points per band; stability U = (1 - s / mean) x 100 %):
-// at each point, the original surface's height there less the lowest starting height of the
-// soil spheres within `half_width` of it (from above) that have moved more than `moved` m
+// at each point, the original surface's height there (with `foot`) less the lowest starting height
+// of the soil spheres within `half_width` of it (from above) that have moved more than `moved` m
 // from where they started (the bottom of the disturbed layer); 0 where nothing moved.
 struct TillageDepth {
   std::vector<double> depth;  // m, per point
@@ -93,7 +99,9 @@ struct TillageDepth {
 };
 TillageDepth tillage_depth(const Particles& start, const Particles& now,
                            const std::vector<std::pair<double, double>>& points, double half_width,
-                           double moved);
+                           double moved, double foot = 0.0);
+// The mean and stability of depths per point, e.g. of several bands.
+TillageDepth tillage_depth_of(std::vector<double> depth);
 
 struct ClodSizes {
   double fine_share = 0.0;              // -, mass share of clods below the sieve; NaN if empty

@@ -161,7 +161,8 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   // Sources make particles of the bed: their materials need pairs, their sizes a stable
   // step, their speeds room under the blow-up bound.
   double fastest = 0.0;
-  std::vector<dem::ParticleKind> source_kinds;
+  std::vector<dem::ParticleKind> source_kinds;  // templates (strewn in the preparation too)
+  std::vector<dem::ParticleKind> run_kinds;     // streams' and nozzles' spheres: the run only
   auto source_material = [&](const std::string& name, const SourceLocation& where) {
     const int mi = material_or_fail(b, name, where);
     if (mi == wall)
@@ -216,7 +217,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     st.seed = src.seed;
     bm.streams.push_back(st);
     // (A template's spheres are among the kinds already.)
-    if (st.templ < 0) source_kinds.push_back({st.material, src.radius - 3.0 * src.radius_sd});
+    if (st.templ < 0) run_kinds.push_back({st.material, src.radius - 3.0 * src.radius_sd});
     fastest = std::max(fastest, src.velocity.norm());
   }
   for (const scene::StrewSpec& st : b.strew) {
@@ -242,7 +243,7 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     const double shrink = b.liquid && b.liquid->material == nz.material
                               ? std::cbrt(b.liquid->min_volume_fraction)
                               : 1.0;
-    source_kinds.push_back({mi, shrink * (nz.radius - 3.0 * nz.radius_sd)});
+    run_kinds.push_back({mi, shrink * (nz.radius - 3.0 * nz.radius_sd)});
     fastest = std::max(fastest, nz.speed);
   }
   if (const auto& bs = b.bonds) {
@@ -336,13 +337,18 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
     bm.fill_count = tube_fill(bm).count() * static_cast<std::size_t>(b.tube->copies);
   }
   bm.kinds.insert(bm.kinds.end(), source_kinds.begin(), source_kinds.end());
+  // What the preparation makes (fill, tube, strewn templates): its step limit, for prepare_dt.
+  const std::vector<dem::ParticleKind> prepared_kinds = bm.kinds;
+  bm.kinds.insert(bm.kinds.end(), run_kinds.begin(), run_kinds.end());
   // The blow-up speed bound must leave room for what the sources throw in (dem::Model).
   ms.source_speed = fastest;
   // dt: given, or a fraction of the Rayleigh time of the softest smallest particle.
   ms.dt = b.dt.value_or(1.0);
+  dem::StepEstimate prepare_step;
   {
     dem::Model probe(ms);
     bm.step = dem::estimate_time_step(probe, bm.kinds);
+    if (!prepared_kinds.empty()) prepare_step = dem::estimate_time_step(probe, prepared_kinds);
   }
   bm.dt_auto = !b.dt;
   if (bm.dt_auto) {
@@ -364,10 +370,13 @@ BedModel compile_bed(const scene::BedSpec& spec, const Vec3& gravity,
   }
   bm.dem = std::make_shared<const dem::Model>(ms);
   bm.prepare_dt = b.prepare_dt.value_or(ms.dt);
-  if (b.prepare_dt && !bm.kinds.empty() && bm.prepare_dt > ms.dt_safety * bm.step.stable_dt)
+  // Why the preparation's own limit: streams and nozzles do not run while a bed is prepared,
+  // so their small particles do not bound prepare_dt.
+  if (b.prepare_dt && !prepared_kinds.empty() &&
+      bm.prepare_dt > ms.dt_safety * prepare_step.stable_dt)
     throw InputError(b.prepare_dt_where,
                      fmt::format("bed.prepare_dt = {:g} s is above the stable limit {:g} s ({})",
-                                 bm.prepare_dt, bm.step.stable_dt, bm.step.describe()));
+                                 bm.prepare_dt, prepare_step.stable_dt, prepare_step.describe()));
 
   // The recipe: everything that decides the settled bed, in a stable text form.
   std::string r =

@@ -1,6 +1,7 @@
 // MetricsSpec: the published metrics a scene computes at the end of its run (summary.json
 // `metrics`), as plain SI structs: SPEC M1's mixing index (metrics/mixing_index.h), M4's
-// throwing width and uniformity (metrics/throwing.h), and signals' peaks (M3's torque).
+// throwing width and uniformity (metrics/throwing.h), M2's seedbed metrics
+// (metrics/seedbed.h), and signals' peaks (M3's torque).
 #pragma once
 
 #include <optional>
@@ -66,8 +67,46 @@ struct PeakSpec {
   SourceLocation signal_where;
 };
 
+// metrics.seedbed.bands.NAME / fertiliser.rows.NAME: a line along travel at y (world).
+struct SeedbedLineSpec {
+  std::string name;
+  SourceLocation where;
+  double y = 0.0;  // m
+};
+
+// metrics.seedbed: SPEC M2's six seedbed metrics (metrics/seedbed.h) over the worked stretch
+// x = from .. to (world) of the bed, the bed at the run's start against the bed at its end.
+struct SeedbedSpec {
+  SourceLocation where;
+  std::string soil;   // material of the soil (tillage depth, clods)
+  std::string straw;  // material of the straw (burying rate, straw by layer)
+  // Template names of the standing and the lying straw (bed.templates), for the straw by
+  // layer per kind; empty: the straw is counted together only.
+  std::string standing, lying;
+  double from = 0.0, to = 0.0;         // m, the worked stretch along travel
+  int samples = 5;                     // SPEC M2: 5 random squares ...
+  double square = 0.5;                 // m ... of 500 x 500 mm (across: at most the bin's width)
+  int seed = 1;                        // where the squares fall
+  double pixel = 0.002;                // m, the top view's pixel (straw on the surface)
+  double foot = 0.02;                  // m, radius of the disc that reads a surface height
+  double flight_speed = 0.5;           // m/s: faster is in flight, not the surface
+  int lines = 3;                       // SPEC M2: surface flatness along 3 lines across ...
+  int line_points = 10;                // ... of 10 heights each
+  std::vector<SeedbedLineSpec> bands;  // tillage depth along each band's centre line ...
+  int band_points = 10;                // ... at 10 points (SPEC M2)
+  double probe = 0.02;                 // m, half the side of the column a depth point sees
+  double moved = 0.01;                 // m: a soil sphere moved farther than this was tilled
+  double sieve = 0.04;                 // m, SPEC M2's 40 mm clods
+  // Fertiliser depth (SPEC M2: 5 random points per row): the material and its rows.
+  std::string fertiliser;
+  std::vector<SeedbedLineSpec> rows;
+  int row_points = 5;
+  double row_window = 0.025;  // m, half the stretch along travel a point averages
+};
+
 struct MetricsSpec {
   std::optional<MixingIndexSpec> mixing_index;
+  std::optional<SeedbedSpec> seedbed;
   std::optional<ThrowingSpec> throwing;
   std::vector<PeakSpec> peaks;
 };

@@ -72,16 +72,21 @@ MixingIndexSpec read_mixing_index(Reader r, const std::optional<BedSpec>& bed) {
   return m;
 }
 
+// A material the bed has (by name), or a failure at `key`.
+std::string bed_material(Reader& r, const std::string& key, const BedSpec& bed) {
+  std::string name = r.string(key);
+  if (std::none_of(bed.materials.begin(), bed.materials.end(),
+                   [&](const MaterialSpec& ms) { return ms.name == name; }))
+    r.fail(key, fmt::format("'{}' is not a bed material", name));
+  return name;
+}
+
 ThrowingSpec read_throwing(Reader r, const std::optional<BedSpec>& bed) {
   ThrowingSpec t;
   t.where = r.where();
   if (!bed) r.fail("material", "the throwing metrics count a bed's clumps: the scene needs a bed:");
-  t.material = r.string("material");
+  t.material = bed_material(r, "material", *bed);
   t.material_where = r.where("material");
-  const auto& mats = bed->materials;
-  if (std::none_of(mats.begin(), mats.end(),
-                   [&](const MaterialSpec& ms) { return ms.name == t.material; }))
-    r.fail("material", fmt::format("'{}' is not a bed material", t.material));
   if (std::none_of(bed->templates.begin(), bed->templates.end(),
                    [&](const TemplateSpec& ts) { return ts.material == t.material; }))
     r.fail("material", fmt::format("no template of bed.templates is made of '{}': the throwing "
@@ -114,12 +119,91 @@ ThrowingSpec read_throwing(Reader r, const std::optional<BedSpec>& bed) {
   return t;
 }
 
+// A template of bed.templates made of `material`, or a failure at `key`.
+std::string straw_template(Reader& r, const std::string& key, const BedSpec& bed,
+                           const std::string& material) {
+  std::string name = r.string(key);
+  const auto t = std::find_if(bed.templates.begin(), bed.templates.end(),
+                              [&](const TemplateSpec& ts) { return ts.name == name; });
+  if (t == bed.templates.end())
+    r.fail(key, fmt::format("'{}' is not a template of bed.templates", name));
+  if (t->material != material)
+    r.fail(key, fmt::format("template '{}' is made of '{}', not of the straw '{}'", name,
+                            t->material, material));
+  return name;
+}
+
+// Lines along travel (bands, fertiliser rows): NAME: {y: ...}, inside the bin across.
+std::vector<SeedbedLineSpec> read_lines(Reader& r, const std::string& key, const BedSpec& bed) {
+  std::vector<SeedbedLineSpec> lines;
+  for (auto& [name, lr] : r.named_maps(key)) {
+    SeedbedLineSpec l;
+    l.name = name;
+    l.where = lr.where();
+    l.y = lr.quantity("y", dim::kLength);
+    if (l.y < bed.bin_lo.y() || l.y > bed.bin_hi.y())
+      lr.fail("y", fmt::format("y = {:g} m is outside the bin's {:g} .. {:g} m", l.y,
+                               bed.bin_lo.y(), bed.bin_hi.y()));
+    lr.finish();
+    lines.push_back(l);
+  }
+  return lines;
+}
+
+SeedbedSpec read_seedbed(Reader r, const std::optional<BedSpec>& bed) {
+  SeedbedSpec s;
+  s.where = r.where();
+  if (!bed) r.fail("soil", "the seedbed metrics measure a bed: the scene needs a bed:");
+  s.soil = bed_material(r, "soil", *bed);
+  s.straw = bed_material(r, "straw", *bed);
+  if (r.has("standing")) s.standing = straw_template(r, "standing", *bed, s.straw);
+  if (r.has("lying")) s.lying = straw_template(r, "lying", *bed, s.straw);
+  s.from = r.quantity("from", dim::kLength);
+  s.to = r.quantity("to", dim::kLength);
+  if (s.from < bed->bin_lo.x() || s.to > bed->bin_hi.x() + 1e-9 || s.to <= s.from)
+    r.fail("to", fmt::format("the worked stretch x = {:g} .. {:g} m must run forward inside the "
+                             "bin's {:g} .. {:g} m",
+                             s.from, s.to, bed->bin_lo.x(), bed->bin_hi.x()));
+  s.square = r.quantity_or("square", dim::kLength, s.square, Range::positive());
+  if (s.square > s.to - s.from + 1e-9)
+    r.fail("square",
+           fmt::format("a {:g} m square does not fit the {:g} m stretch", s.square, s.to - s.from));
+  s.samples = r.integer_or("samples", s.samples, 1, 1000);
+  s.seed = r.integer_or("seed", s.seed, 0, 1 << 30);
+  s.pixel = r.quantity_or("pixel", dim::kLength, s.pixel, Range::positive());
+  // Why a cap: the top view holds (square / pixel)^2 pixels.
+  if (s.square / s.pixel > 4000)
+    r.fail("pixel", fmt::format("{:g} m pixels make a top view of more than 4000 x 4000", s.pixel));
+  s.foot = r.quantity_or("foot", dim::kLength, s.foot, Range::non_negative());
+  s.flight_speed = r.quantity_or("flight_speed", dim::kVelocity, s.flight_speed, Range::positive());
+  s.lines = r.integer_or("lines", s.lines, 1, 1000);
+  s.line_points = r.integer_or("line_points", s.line_points, 2, 10000);
+  s.bands = read_lines(r, "bands", *bed);
+  if (s.bands.empty())
+    r.fail("bands", "give at least one band (NAME: {y: ...}) for the tillage depth");
+  s.band_points = r.integer_or("band_points", s.band_points, 2, 10000);
+  s.probe = r.quantity_or("probe", dim::kLength, s.probe, Range::positive());
+  s.moved = r.quantity_or("moved", dim::kLength, s.moved, Range::positive());
+  s.sieve = r.quantity_or("sieve", dim::kLength, s.sieve, Range::positive());
+  if (auto fr = r.optional_map("fertiliser")) {
+    s.fertiliser = bed_material(*fr, "material", *bed);
+    s.rows = read_lines(*fr, "rows", *bed);
+    if (s.rows.empty()) fr->fail("rows", "give at least one fertiliser row (NAME: {y: ...})");
+    s.row_points = fr->integer_or("points", s.row_points, 1, 10000);
+    s.row_window = fr->quantity_or("window", dim::kLength, s.row_window, Range::positive());
+    fr->finish();
+  }
+  r.finish();
+  return s;
+}
+
 }  // namespace
 
 MetricsSpec read_metrics(Reader r, const std::optional<BedSpec>& bed) {
   MetricsSpec m;
   if (auto mi = r.optional_map("mixing_index")) m.mixing_index = read_mixing_index(*mi, bed);
   if (auto th = r.optional_map("throwing")) m.throwing = read_throwing(*th, bed);
+  if (auto sb = r.optional_map("seedbed")) m.seedbed = read_seedbed(*sb, bed);
   for (auto& [name, pr] : r.named_maps("peaks")) {
     PeakSpec p;
     p.name = name;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -123,6 +124,8 @@ MachineSpec read_machine(Reader r) {
   m.position_where = r.has("position") ? r.where("position") : r.where();
   m.position = r.vec3_or("position", dim::kLength, Vec3::Zero());
   m.rpy = r.vec3_or("rpy", dim::kAngle, Vec3::Zero());
+  m.repeat_y_where = r.has("repeat_y") ? r.where("repeat_y") : r.where();
+  m.repeat_y = r.quantity_or("repeat_y", dim::kLength, 0.0, Range::positive());
   m.height_from_where = r.has("height_from") ? r.where("height_from") : r.where();
   m.height_from_surface = r.choice("height_from", {"world", "surface"}, "world") == "surface";
   for (auto& [name, dr] : r.named_maps("drives")) m.drives.push_back(read_drive(name, dr));
@@ -229,6 +232,18 @@ SceneSpec parse_scene(const Document& doc) {
   if (s.machine && !s.machine->contacts.empty() && !s.bed)
     throw InputError(root.map("machine").where("contacts"),
                      "machine.contacts needs a bed: section");
+  if (s.machine && s.bed && s.bed->periodic_y && s.machine->repeat_y > 0.0) {
+    // Why: a strip whose bed period is not a whole number of its repeats would join two
+    // mismatched halves of the machine at the seam (a band cut in two).
+    const double width = s.bed->bin_hi.y() - s.bed->bin_lo.y();
+    const double strips = width / s.machine->repeat_y;
+    if (std::abs(strips - std::round(strips)) > 1e-6 * std::max(1.0, strips))
+      throw InputError(s.machine->repeat_y_where,
+                       fmt::format("the periodic bed is {:g} m wide, {:.4g} strips of the "
+                                   "machine's {:g} m repeat: make bed.bin.size's width a whole "
+                                   "number of strips",
+                                   width, strips, s.machine->repeat_y));
+  }
   if (auto g = root.optional_map("ground")) s.ground = read_ground(*g);
   if (auto mr = root.optional_map("metrics")) s.metrics = read_metrics(*mr, s.bed);
   Reader out = root.map("output", false);

@@ -149,6 +149,10 @@ struct MachineSpec {
   bool height_from_surface = false;
   SourceLocation height_from_where;
   Vec3 rpy = Vec3::Zero();  // rad, start orientation of the root link
+  // machine.repeat_y: the model is one strip of a machine that repeats across every
+  // repeat_y (m; 0: it does not); a bed periodic in y must be a whole number of strips wide.
+  double repeat_y = 0.0;
+  SourceLocation repeat_y_where;
   std::vector<DriveSpec> drives;
   std::vector<JointSpec> joints;
   std::vector<LoopSpec> loops;

@@ -81,6 +81,28 @@ std::set<std::string> metric_values(const scene::MetricsSpec& metrics) {
           "throwing_beyond_bins_kg", "throwing_short_of_origin_kg", "landed_in_stretch_kg",
           "landed_outside_stretch_kg", "landed_pieces", "not_landed_kg", "left_domain_kg"})
       v.insert(std::string("metrics.") + k);
+  if (const auto& sb = metrics.seedbed) {
+    for (const char* k :
+         {"straw_burying_rate", "straw_on_surface_before_kg", "straw_on_surface_after_kg",
+          "surface_flatness_m", "surface_flatness_before_m", "tillage_depth_m",
+          "tillage_stability_pct", "soil_fine_share", "soil_clods", "soil_clods_mass_kg",
+          "soil_largest_clod_m"})
+      v.insert(std::string("metrics.") + k);
+    for (const scene::SeedbedLineSpec& b : sb->bands) {
+      v.insert("metrics.tillage_depth_bands_m." + b.name);
+      v.insert("metrics.tillage_stability_bands_pct." + b.name);
+    }
+    std::vector<std::string> kinds = {"both"};
+    if (!sb->standing.empty() && !sb->lying.empty())
+      kinds.insert(kinds.end(), {"standing", "lying"});
+    for (const std::string& kind : kinds)
+      for (const char* layer : {"upper", "middle", "lower", "below"})
+        v.insert("metrics.straw_by_layer_kg." + kind + "." + layer);
+    if (!sb->fertiliser.empty())
+      for (const char* k :
+           {"fertiliser_depth_mean_m", "fertiliser_depth_min_m", "fertiliser_depth_max_m"})
+        v.insert(std::string("metrics.") + k);
+  }
   if (!metrics.mixing_index) return v;
   v.insert({"metrics.mixing_index", "metrics.mixing_index_cv"});
   for (const scene::MixingSpaceSpec& sp : metrics.mixing_index->spaces) {

@@ -82,5 +82,33 @@ TEST(RenderCommand, ColoursABedFileByLiquidContent) {
   EXPECT_GT(brightness(180), brightness(60) + 150);
 }
 
+// --start takes the start layers from another bed (a run's first): two spheres side by side
+// at the end, one of which started 120 mm lower, are drawn in two layers' colours; without
+// --start the file's own heights put both in one layer.
+TEST(RenderCommand, StartLayersComeFromTheBedGivenWithStart) {
+  testing::TempDir dir;
+  dem::State start, end;
+  start.add_sphere(Vec3(-0.06, 0.0, 0.22), 0.05, 2300.0, 0);
+  start.add_sphere(Vec3(0.06, 0.0, 0.10), 0.05, 2300.0, 0);
+  end.add_sphere(Vec3(-0.06, 0.0, 0.10), 0.05, 2300.0, 0);
+  end.add_sphere(Vec3(0.06, 0.0, 0.10), 0.05, 2300.0, 0);
+  const std::string s0 = (dir.path() / "start.tbed").string();
+  const std::string s1 = (dir.path() / "end.tbed").string();
+  dem::save_bed(start, s0);
+  dem::save_bed(end, s1);
+  const std::string png = (dir.path() / "layers.png").string();
+  const std::string common = " -o " + png + " --width 240 --height 120 --camera side --color layer";
+  auto differ = [&]() {
+    render::Image img = render::read_png(png);
+    const std::uint8_t *a = pixel(img, 60, 60), *b = pixel(img, 180, 60);
+    return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+  };
+  ASSERT_EQ(run("render " + s1 + common + " --start " + s0), 0);
+  EXPECT_GT(differ(), 60);  // layer 0 and 100-150 mm
+  ASSERT_EQ(run("render " + s1 + common), 0);
+  EXPECT_LT(differ(), 20);  // one colour (the light falls a little differently on each)
+  EXPECT_EQ(run("render " + s1 + " --start " + s0), 2);  // --start needs --color layer
+}
+
 }  // namespace
 }  // namespace tilth

@@ -107,6 +107,30 @@ TEST(BedFile, PrepareStepLetsRunsAtOtherStepsShareOneBed) {
   EXPECT_EQ(m.bed->dem->dt(), 1e-5);
 }
 
+// A stream's particles are made in the run only: their smaller stable step bounds bed.dt, not
+// the step the bed is prepared with (the fill's limit still does). 1 mm soil allows about
+// 5e-5 s, the stream's 0.2 mm grit a fifth of it.
+TEST(BedFile, PrepareStepIsBoundedByWhatThePreparationMakesNotByTheStreams) {
+  TempDir dir;
+  const std::string extra =
+      "  fill: {material: soil, radius: 1 mm, height: 0.01 m}\n"
+      "  sources:\n    grit: {material: soil, radius: 0.2 mm, rate: 10 Hz,\n"
+      "           region: {lo: [0.005 m, 0.005 m, 0.012 m], hi: [0.015 m, 0.015 m, 0.018 m]}}\n";
+  model::Model m = testing::compile_scene(
+      dir.write("s.yaml", bed_scene("5e-6 s", extra + "  prepare_dt: 3e-5 s")));
+  EXPECT_EQ(m.bed->prepare_dt, 3e-5);
+  EXPECT_LT(m.bed->step.stable_dt, 3e-5);  // the run's limit: the grit's
+  try {
+    testing::compile_scene(
+        dir.write("f.yaml", bed_scene("5e-6 s", extra + "  prepare_dt: 1e-4 s")));
+    ADD_FAILURE() << "a prepare_dt above the fill's limit was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bed.prepare_dt = 0.0001 s is above the stable limit"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(BedFile, MissingFileWithoutFillIsRefusedAtTheFileKey) {
   TempDir dir;
   std::string user = dir.write("user.yaml", bed_scene("2.5e-4 s", "  file: none.tbed"));

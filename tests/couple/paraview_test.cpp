@@ -3,6 +3,7 @@
 // are the collection's, and the state file tilth.pvsm loads and shows the data.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -97,24 +98,11 @@ TEST(Paraview, MachineSeriesHoldsEveryLinkAtItsPoseAndTheStateShowsIt) {
 }
 
 // Soil with straw clumps strewn on it (SPEC M1's materials), in a small bin.
-const char* kStrawBed = R"(tilth: 1
+const std::string kStrawBed = R"(tilth: 1
 time: {end: 0.004 s}
-bed:
-  dt: 1.25e-4 s
-  materials:
-    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
-    straw: {density: 640 kg/m^3, shear_modulus: 5.0e6 Pa, poisson: 0.33}
-    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
-  pairs:
-    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
-    straw-straw: {restitution: 0.22, friction: 0.64, rolling_friction: 0.37}
-    soil-straw: {restitution: 0.31, friction: 0.50, rolling_friction: 0.29}
-    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
-    straw-steel: {restitution: 0.24, friction: 0.56, rolling_friction: 0.23}
-  bin: {size: [0.3 m, 0.2 m, 0.2 m], material: steel}
+)" + testing::m1_straw_bed_head() +
+                              R"(  bin: {size: [0.3 m, 0.2 m, 0.2 m], material: steel}
   fill: {material: soil, radius: 10 mm, height: 0.12 m, settle: {max_time: 0.05 s}}
-  templates:
-    straw: {material: straw, spheres: 5, radius: 10 mm, length: 100 mm}
   strew:
     straw: {template: straw, mass_per_area: 1.0 kg/m^2, seed: 3}
   file: bed.tbed
@@ -129,10 +117,9 @@ TEST(Paraview, ParticleSeriesHoldsEveryFieldOfTheBed) {
   ASSERT_GT(bed->clumps.size(), 3u);
   // The start layer by id, from the heights before the run (SPEC M2: 50 mm layers).
   std::map<std::uint32_t, long> layer;
-  double top = 0.0;
-  for (std::size_t i = 0; i < bed->n; ++i) top = std::max(top, bed->z[i]);
+  const double top = couple::surface_height(*bed);  // the run's surface
   for (std::size_t i = 0; i < bed->n; ++i)
-    layer[bed->id[i]] = std::min(3L, static_cast<long>(std::floor((top - bed->z[i]) / 0.05)));
+    layer[bed->id[i]] = std::clamp(static_cast<long>(std::floor((top - bed->z[i]) / 0.05)), 0L, 3L);
   std::filesystem::create_directories(dir.path() / "out");
   couple::Simulation sim(m, (dir.path() / "out").string(), std::move(bed));
   sim.advance(0.004);

@@ -263,9 +263,10 @@ bed:
 // it; none has landed), not spread over the 0.8 m travelled; each has vx = 2 m/s, the
 // block's, and its own -5 m/s down. Why 5 m/s at 100 Hz: a sphere leaves the 40 mm region
 // before the next is made, so none is made below one that would catch it up.
-TEST(Sources, StreamCarriedByALinkMakesItsParticlesWhereTheLinkIsWithItsVelocity) {
-  TempDir dir;
-  std::string path = dir.write(
+// The block rig pulled at 2 m/s from x0, 2.9 m above a 1.2 m bin, carrying a stream of 5 mm
+// spheres (100 Hz, 5 m/s down) that starts at `start`.
+std::string carried_scene(const TempDir& dir, double x0, double start) {
+  return dir.write(
       "carried.yaml",
       fmt::format(R"(tilth: 1
 time: {{end: 0.4 s}}
@@ -277,16 +278,23 @@ time: {{end: 0.4 s}}
       region: {{lo: [-0.02 m, -0.05 m, 0.1 m], hi: [0.02 m, 0.05 m, 0.14 m]}}
       velocity: [0, 0, -5 m/s]
       rate: 100 Hz
+      start: {start} s
 machine:
   urdf: {urdf}
-  position: [0.1 m, 0.5 m, 2.9 m]
+  position: [{x0} m, 0.5 m, 2.9 m]
   hitch: {{speed: 2 m/s, vertical: held}}
 )",
                   fmt::arg("bed", testing::m1_wet_bed_head() +
                                       R"(  bin: {size: [1.2 m, 1.0 m, 3.2 m], material: steel}
   fill: {material: soil, radius: 10 mm, height: 0.03 m, settle: {max_time: 0.05 s}}
 )"),
-                  fmt::arg("urdf", testing::source_dir() + "/models/rigs/block.urdf")));
+                  fmt::arg("urdf", testing::source_dir() + "/models/rigs/block.urdf"),
+                  fmt::arg("x0", x0), fmt::arg("start", start)));
+}
+
+TEST(Sources, StreamCarriedByALinkMakesItsParticlesWhereTheLinkIsWithItsVelocity) {
+  TempDir dir;
+  const std::string path = carried_scene(dir, 0.1, 0.0);
   model::Model m = testing::compile_scene(path);
   ASSERT_EQ(m.stream_links.size(), 1u);
   EXPECT_EQ(m.machine.links[static_cast<std::size_t>(m.stream_links[0])].name, "block");
@@ -314,6 +322,40 @@ machine:
   EXPECT_GE(made, 39);  // 100 Hz x 0.4 s
   EXPECT_GE(lo, -0.015 - 1e-6);
   EXPECT_LE(hi, 0.015 + 1e-6);
+}
+
+// A carried stream is checked inside the bed's domain when it starts, not when the run does:
+// from x = -0.2 m the block's region is outside the bin at t = 0 (refused if the stream
+// starts then) and inside from 0.1 s; started at 0.2 s it makes its 20 spheres there.
+TEST(Sources, CarriedStreamThatStartsLaterMayRideInFromOutsideTheBed) {
+  TempDir dir;
+  {
+    model::Model m = testing::compile_scene(carried_scene(dir, -0.2, 0.0));
+    couple::BedReport report;
+    couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+    try {
+      sim.advance(0.01);
+      ADD_FAILURE() << "a stream starting outside the bed was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("(t = 0 s), not inside the bed's domain"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  model::Model m = testing::compile_scene(carried_scene(dir, -0.2, 0.2));
+  couple::BedReport report;
+  couple::Simulation sim(m, "", couple::prepare_bed(*m.bed, report));
+  sim.advance(0.4);
+  const dem::State& s = sim.bed();
+  const int liquid = m.bed->dem->material_index("liquid");
+  int made = 0;
+  for (std::size_t i = 0; i < s.n; ++i)
+    if (s.material[i] == liquid) {
+      ++made;
+      EXPECT_GT(s.x[i], 0.0);  // made inside the bin, over it
+    }
+  EXPECT_GE(made, 19);  // 100 Hz x 0.2 s
+  EXPECT_LE(made, 21);
 }
 
 // `--set machine.nozzles.NAME=~` leaves that nozzle out (how a strip of the M1 machine

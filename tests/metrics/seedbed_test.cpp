@@ -95,6 +95,21 @@ TEST(M2Surface, SurfaceHeightIsTheHighestSphereTopOverThePoint) {
   EXPECT_TRUE(std::isnan(surface_height_at(b.view(), 1.0, 1.0)));
 }
 
+// A gap between two top spheres (centres 12 mm apart, radius 4 mm) over a sphere one layer
+// down: a point reading falls into it, a foot rests on the rim of both.
+TEST(M2Surface, AFootRestsOnTheTopSpheresWhereAPointFallsBetweenThem) {
+  Bed b;
+  b.add(-0.006, 0.0, 0.0, 0.004, 1e-4, 0, false);
+  b.add(0.006, 0.0, 0.0, 0.004, 1e-4, 1, false);
+  b.add(0.0, 0.0, -0.008, 0.004, 1e-4, 2, false);
+  EXPECT_NEAR(surface_height_at(b.view(), 0.0, 0.0), -0.004, 1e-15);  // the lower one's top
+  // Foot of radius 3 mm: its rim 3 mm off each centre, sqrt(16 - 9) mm above it.
+  EXPECT_NEAR(surface_height_at(b.view(), 0.0, 0.0, 0.003), std::sqrt(7e-6), 1e-15);
+  // A foot reaching both centres rests on the tops.
+  EXPECT_NEAR(surface_height_at(b.view(), 0.0, 0.0, 0.006), 0.004, 1e-15);
+  EXPECT_NEAR(surface_height_at(b.view(), 0.0, 0.0, 0.02), 0.004, 1e-15);
+}
+
 TEST(M2Layers, StrawMassByDepthBelowTheSurfaceSphereBySphere) {
   Bed b;
   straw(b, 0.0, 0.1, 0.205, 1);  // lying on the surface (top 0.2 m): upper

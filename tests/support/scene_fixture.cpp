@@ -32,6 +32,24 @@ std::string m1_wet_bed_head() {
 )";
 }
 
+std::string m1_straw_bed_head() {
+  return R"(bed:
+  dt: 1.25e-4 s
+  materials:
+    soil: {density: 2300 kg/m^3, shear_modulus: 1.0e6 Pa, poisson: 0.38}
+    straw: {density: 640 kg/m^3, shear_modulus: 5.0e6 Pa, poisson: 0.33}
+    steel: {density: 7861 kg/m^3, shear_modulus: 7.9e10 Pa, poisson: 0.30}
+  pairs:
+    soil-soil: {restitution: 0.37, friction: 0.44, rolling_friction: 0.12}
+    straw-straw: {restitution: 0.22, friction: 0.64, rolling_friction: 0.37}
+    soil-straw: {restitution: 0.31, friction: 0.50, rolling_friction: 0.29}
+    soil-steel: {restitution: 0.25, friction: 0.81, rolling_friction: 0.22}
+    straw-steel: {restitution: 0.24, friction: 0.56, rolling_friction: 0.23}
+  templates:
+    straw: {material: straw, spheres: 5, radius: 10 mm, length: 100 mm}
+)";
+}
+
 TempDir::TempDir() {
   std::random_device rd;
   path_ = std::filesystem::temp_directory_path() /

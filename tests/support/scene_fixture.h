@@ -30,6 +30,11 @@ extern const std::string kM1SoilAndSteel;
 // caller adds bin, fill and liquid). A function: a global string here would be read by other
 // files' globals before it is made.
 std::string m1_wet_bed_head();
+// The head of a bed section with SPEC M1's soil, straw and steel, their pairs and a straw
+// template `straw` (5 spheres of 10 mm, 100 mm long), at 1.25e-4 s ("bed:" to the template;
+// the caller adds bin, fill and strew). Why half SPEC M1's step: 2.5e-4 s is 65 % of the
+// straw's Rayleigh time (3.8e-4 s) and is refused.
+std::string m1_straw_bed_head();
 
 // The repository root (for models/, meshes/, scenes/).
 std::string source_dir();
