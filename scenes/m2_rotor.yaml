@@ -35,6 +35,13 @@ params:
   forward_speed: 2.5 km/h     # SPEC M2
   depth: 150 mm               # SPEC M2 tillage depth (the deep blades' 245 mm tips)
 
+param_limits:
+  # The blades are made for SPEC's 150 mm (tools/meshgen/m2_blades.yaml); deeper than 170 mm
+  # (the 245 mm deep blades less the 75 mm tube's radius) the tube itself is in the soil.
+  depth: {above: 0 mm, max: 170 mm}
+  rotor_speed: {above: 0 rpm}
+  forward_speed: {above: 0 km/h}
+
 time:
   # The rotor's axis from -0.32 m to 2.6 m: the levelling board (420 mm behind the axis)
   # ends 0.13 m past the worked stretch's end (2.05 m).

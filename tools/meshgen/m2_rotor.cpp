@@ -27,16 +27,6 @@ constexpr double kStripMargin = 70.0;
 // down): the up-cut rotor turns about -y, so a grows from -z towards +x.
 Vec3 at(double r, double a, double y) { return Vec3(r * std::sin(a), y, -r * std::cos(a)); }
 
-const BladeShape& shape_of(const char* kind) {
-  static const BladeShape deep = deep_blade(), shallow = shallow_blade(),
-                          straight = straight_blade();
-  const std::string k = kind;
-  if (k == "deep") return deep;
-  if (k == "shallow") return shallow;
-  if (k == "straight") return straight;
-  throw std::invalid_argument("m2_rotor: unknown blade kind " + k);
-}
-
 // One blade: the plate, swept through stations from the tube out to the tip (its edge
 // leading, the double bevel to the full plate behind it), and, for a curved blade, the front
 // part swept along y from the plate's face.
@@ -183,7 +173,7 @@ TriMesh rotor_mesh(const M2Layout& lay, double y0, double y1,
   add_prism_y(rotor, regular_polygon({0, 0}, ro, lay.segments), y0, y1);
   add_cavity_prism_y(rotor, regular_polygon({0, 0}, ro - kTubeWall, lay.segments), y0 + 1.0,
                      y1 - 1.0);
-  for (const BladePlace& b : blades) add_blade(rotor, shape_of(b.kind), b, ro - kRootInTube);
+  for (const BladePlace& b : blades) add_blade(rotor, lay.blades.of(b.kind), b, ro - kRootInTube);
   return rotor;
 }
 
@@ -191,7 +181,7 @@ TriMesh rotor_mesh(const M2Layout& lay, double y0, double y1,
 // it with their fertiliser tubes, and the levelling board.
 TriMesh frame_mesh(const M2Layout& lay, double y0, double y1, const std::vector<double>& shovels) {
   TriMesh frame;
-  const double surface_z = -(deep_blade().rho_b - lay.depth);
+  const double surface_z = -(lay.blades.deep.rho_b - lay.depth);
   const double bar_x = lay.bar_x, bar_z = lay.bar_z, fb = 0.5 * lay.frame_bar;
   add_box(frame, bar_x - fb, bar_x + fb, y0, y1, bar_z - fb, bar_z + fb);
   const std::vector<ProfilePt> ridge = shovel_profile(lay, surface_z, bar_z - fb);
@@ -237,28 +227,24 @@ double sine_exponential_radius(double r_a, double tau_a_deg, double k, double th
   return r_a * std::pow(std::sin(tau + k * theta) / std::sin(tau), 1.0 / k);
 }
 
-namespace {
+namespace {}  // namespace
 
-// A curved blade from SPEC's rule: tip radius R, cutting pitch S at depth b, the spiral
-// ending at the tip with SPEC's 55 deg sliding angle, and its working width (mm).
-BladeShape curved_blade(double R, double S, double b, double working_width) {
+BladeShape curved_blade(double R, double S, double b, double working_width, double tau_n_deg) {
   BladeShape blade;
   blade.rho_b = R;
   blade.rho_a = spiral_start_radius(R, S, b);
-  blade.c = spiral_coefficient(R, 55.0);
+  blade.c = spiral_coefficient(R, tau_n_deg);
   blade.working_width = working_width;
   return blade;
 }
 
-}  // namespace
-
 // SPEC: R, S; b = the tillage depth.
-BladeShape deep_blade() { return curved_blade(245.0, 25.4, 150.0, 45.0); }
+BladeShape deep_blade() { return curved_blade(245.0, 25.4, 150.0, 45.0, 55.0); }
 
 // Why 114.3 mm: SPEC gives no depth for the shallow blade; its published rho_a = 166.4 mm
 // needs b = 114.3 +/- 0.3 mm (inside the stubble bands' 95-125 mm), the same soil surface
 // 95 mm below the axis as the deep blade at 150 mm (docs/models/m2_rotor.md).
-BladeShape shallow_blade() { return curved_blade(210.0, 50.8, 114.3, 65.0); }
+BladeShape shallow_blade() { return curved_blade(210.0, 50.8, 114.3, 65.0, 55.0); }
 
 BladeShape straight_blade() {
   BladeShape b;
@@ -268,6 +254,13 @@ BladeShape straight_blade() {
   b.working_width = 0.0;
   b.edge_angle_deg = 40.0;  // SPEC
   return b;
+}
+
+const BladeShape& M2Blades::of(const std::string& kind) const {
+  if (kind == "deep") return deep;
+  if (kind == "shallow") return shallow;
+  if (kind == "straight") return straight;
+  throw std::invalid_argument("m2_rotor: unknown blade kind " + kind);
 }
 
 double blade_edge_lag(const BladeShape& b, double r) {
@@ -288,7 +281,7 @@ std::vector<double> m2_seedbed_centres(const M2Layout& lay) {
 }
 
 std::vector<BladePlace> m2_blade_layout(const M2Layout& lay) {
-  const double t = deep_blade().thick;
+  const double t = lay.blades.deep.thick;
   const double h = 0.5 * t;
   std::vector<BladePlace> left;
   // A stubble band from y0 to y1: a left-hand shallow blade at its right edge, a right-hand
@@ -359,7 +352,7 @@ M2Machine build_m2_machine(M2Extent extent, const M2Layout& lay) {
     for (double shift : {-period, period}) {
       BladePlace c = b;
       c.y += shift;
-      const BladeShape& sh = shape_of(c.kind);
+      const BladeShape& sh = lay.blades.of(c.kind);
       const double reach = c.bend == 0 ? 0.5 * sh.thick : sh.working_width;
       const double y0 = std::min(c.y - 0.5 * sh.thick, c.y + c.bend * reach);
       const double y1 = std::max(c.y + 0.5 * sh.thick, c.y + c.bend * reach);
@@ -399,7 +392,7 @@ std::string urdf_text(const M2Machine& m, const std::string& stem) {
                                           "blades (masses: the strip's own),\n     ")
     << m.shovel_y.size() << " shovel(s). Root 'frame': origin on the rotor axis at the\n"
     << "     machine's centre plane, x travel, y left, z up; the soil surface "
-    << num(deep_blade().rho_b - lay.depth) << " mm below the axis\n     for the tillage depth "
+    << num(m.lay.blades.deep.rho_b - lay.depth) << " mm below the axis\n     for the tillage depth "
     << num(lay.depth)
     << " mm. Joint 'rotor', continuous about -y: a positive speed turns it up-cut\n"
     << "     (the blades move forwards at the bottom). Meshes in millimetres; steel 7861 kg/m^3.\n"
@@ -414,11 +407,11 @@ std::string urdf_text(const M2Machine& m, const std::string& stem) {
 
 }  // namespace
 
-std::map<std::string, std::string> generate_m2_machine() {
+std::map<std::string, std::string> generate_m2_machine(const M2Layout& lay) {
   std::map<std::string, std::string> files;
   for (const auto& [extent, stem] : {std::pair{M2Extent::whole, std::string("m2_rotor")},
                                      std::pair{M2Extent::strip, std::string("m2_strip")}}) {
-    const M2Machine m = build_m2_machine(extent);
+    const M2Machine m = build_m2_machine(extent, lay);
     for (const LinkPart* l : {&m.frame, &m.rotor})
       files[kMeshDir + stem + "_" + l->name + ".stl"] =
           stl_bytes(l->mesh, "tilth M2 " + stem + ", " + l->name + ", mm (tools/meshgen)");
@@ -432,7 +425,7 @@ std::string m2_machine_report_text(const M2Machine& m) {
   char buf[256];
   o << "== m2 " << (m.extent == M2Extent::whole ? "whole width" : "periodic strip") << "\n";
   for (const char* kind : {"deep", "shallow", "straight"}) {
-    const BladeShape& b = shape_of(kind);
+    const BladeShape& b = m.lay.blades.of(kind);
     std::snprintf(buf, sizeof buf,
                   "%-8s blade: rho = %.1f + %.1f theta mm to %.0f mm (%.1f deg of spiral), "
                   "working width %.0f mm",

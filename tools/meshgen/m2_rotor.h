@@ -46,6 +46,20 @@ BladeShape deep_blade();
 BladeShape shallow_blade();
 BladeShape straight_blade();
 
+// A curved blade from SPEC's rule: tip radius R, cutting pitch S at tillage depth b, the
+// spiral ending at the tip with sliding angle tau_n, and its working width (mm, deg).
+BladeShape curved_blade(double R, double S, double b, double working_width, double tau_n_deg);
+
+// The three blade shapes a machine is built with: SPEC M2's by default, or those of a blade
+// file (m2_blade_file.h).
+struct M2Blades {
+  BladeShape deep = deep_blade();
+  BladeShape shallow = shallow_blade();
+  BladeShape straight = straight_blade();
+  // The shape of a BladePlace's kind ("deep", "shallow" or "straight").
+  const BladeShape& of(const std::string& kind) const;
+};
+
 // Angle (rad) of a blade's edge at radius r, behind the edge's start (>= 0).
 double blade_edge_lag(const BladeShape& b, double r);
 
@@ -69,6 +83,7 @@ struct M2Layout {
   int seedbed_bands = 8;         // SPEC M2
   double half_offset_deg = 5.0;  // SPEC M2, the right half against the left
   double depth = 150.0;          // SPEC M2 tillage depth: the soil surface R - depth below the axis
+  M2Blades blades;               // SPEC M2's (the deep blade's depth b is `depth`)
   // The fertilising shovels (one behind each seedbed band).
   double shovel_arc_r = 255.0;      // SPEC M2, concentric with the rotor
   double shovel_angle_deg = 75.0;   // SPEC M2, between the two side faces
@@ -113,7 +128,7 @@ std::vector<BladePlace> m2_blade_layout(const M2Layout& lay);
 std::vector<double> m2_seedbed_centres(const M2Layout& lay);
 
 M2Machine build_m2_machine(M2Extent extent, const M2Layout& lay = {});
-std::map<std::string, std::string> generate_m2_machine();
+std::map<std::string, std::string> generate_m2_machine(const M2Layout& lay = {});
 std::string m2_machine_report_text(const M2Machine& m);
 
 // The ground-breaking edge's curve, r = r_a (sin(tau_a + k theta) / sin(tau_a))^(1/k)

@@ -7,8 +7,10 @@
 #include <string>
 
 #include "bending_rig.h"
+#include "core/error.h"
 #include "m1_machine.h"
 #include "m1_model.h"
+#include "m2_blade_file.h"
 #include "m2_rotor.h"
 #include "m4_side_throw.h"
 #include "rotary_rig.h"
@@ -17,19 +19,23 @@
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
   using namespace tilth::meshgen;
-  std::string out;
+  std::string out, m2_blades;
   bool report = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--out" && i + 1 < argc) {
       out = argv[++i];
+    } else if (arg == "--m2-blades" && i + 1 < argc) {
+      m2_blades = argv[++i];
     } else if (arg == "--report") {
       report = true;
     } else {
-      std::cerr << "usage: tilth_meshgen --out REPO_ROOT [--report]\n"
+      std::cerr << "usage: tilth_meshgen --out REPO_ROOT [--report] [--m2-blades FILE]\n"
                    "  writes meshes/{m1_tossing,m1_machine,m2_rotor,m4_side_throw,rigs}/*.stl and "
                    "models/{m1_tossing,m1_machine,m2_rotor,m4_side_throw,rigs}/*.urdf "
-                   "under REPO_ROOT;\n  --report prints the geometry figures.\n";
+                   "under REPO_ROOT;\n  --report prints the geometry figures;\n  "
+                   "--m2-blades FILE takes M2's blades from FILE (tools/meshgen/m2_blades.yaml "
+                   "holds SPEC's, the default).\n";
       return arg == "--help" ? 0 : 2;
     }
   }
@@ -38,6 +44,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // Read first: a blade file with no solution is refused before anything is written.
+    const tilth::meshgen::M2Layout m2 =
+        m2_blades.empty() ? M2Layout{} : read_m2_blade_file(m2_blades);
     if (!out.empty()) {
       auto files = generate_all();
       files.merge(generate_rigs());
@@ -45,7 +54,7 @@ int main(int argc, char** argv) {
       files.merge(generate_rotary_rig());
       files.merge(generate_m1_machine());
       files.merge(generate_m4_machine());
-      files.merge(generate_m2_machine());
+      files.merge(generate_m2_machine(m2));
       for (const auto& [rel, bytes] : files) {
         const fs::path path = fs::path(out) / rel;
         fs::create_directories(path.parent_path());
@@ -64,9 +73,12 @@ int main(int argc, char** argv) {
                 << rigs_report_text(build_rigs()) << "\n"
                 << m1_machine_report_text(build_m1_machine()) << "\n"
                 << m4_machine_report_text(build_m4_machine()) << "\n"
-                << m2_machine_report_text(build_m2_machine(M2Extent::whole)) << "\n"
-                << m2_machine_report_text(build_m2_machine(M2Extent::strip));
+                << m2_machine_report_text(build_m2_machine(M2Extent::whole, m2)) << "\n"
+                << m2_machine_report_text(build_m2_machine(M2Extent::strip, m2));
     }
+  } catch (const tilth::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "tilth_meshgen: " << e.what() << "\n";
     return 3;

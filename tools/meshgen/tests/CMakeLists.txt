@@ -29,3 +29,10 @@ add_test(NAME meshgen_committed_files_match
   COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:tilth_meshgen> -DREPO=${TILTH_SOURCE_DIR}
           -DTMP=${CMAKE_CURRENT_BINARY_DIR}/regenerated
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_committed.cmake)
+
+# M2's blade file: the committed one and the bad-input cases (the real binary on bad_input/).
+meshgen_add_test(meshgen_m2_blade_file_test m2_blade_file_test.cpp)
+target_link_libraries(meshgen_m2_blade_file_test PRIVATE tilth_meshgen_lib)
+target_compile_definitions(meshgen_m2_blade_file_test PRIVATE
+  TILTH_MESHGEN_BIN="$<TARGET_FILE:tilth_meshgen>")
+add_dependencies(meshgen_m2_blade_file_test tilth_meshgen)

@@ -1,7 +1,9 @@
 # Regenerates the M1 unit, M1 machine, M2 device, M4 device and rig files into TMP and fails unless they are byte-identical to the
 # committed ones in REPO (and no generated file is missing or extra there).
 file(REMOVE_RECURSE ${TMP})
-execute_process(COMMAND ${GEN} --out ${TMP} RESULT_VARIABLE rc)
+# Why the blade file: it is the committed source of M2's blades (tools/meshgen/m2_blades.yaml).
+execute_process(COMMAND ${GEN} --m2-blades ${REPO}/tools/meshgen/m2_blades.yaml --out ${TMP}
+                RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "tilth_meshgen failed (${rc})")
 endif()
