@@ -6,7 +6,7 @@
 # Triangle-mesh geometry is its own library (src/dem/mesh); mesh/mesh_walls.cpp applies the
 # contact law to it and belongs to tilth_dem.
 add_subdirectory(mesh)
-add_library(tilth_dem model.cpp state.cpp state_io.cpp step.cpp timestep.cpp
+add_library(tilth_dem model.cpp state.cpp state_io.cpp step.cpp step_failure.cpp timestep.cpp
   neighbour/neighbour.cpp
   mesh/mesh_walls.cpp
   liquid/liquid.cpp liquid/liquid_parts.cpp
