@@ -138,6 +138,26 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
           b.max_mesh_sweep, b.max_mesh_sweep_speed, b.max_mesh_sweep_time, model_.bed->dem->dt(),
           dem::kMeshSweepWarn));
   }
+  // Contacts held past a part's face (dem/mesh/mesh_contact.h): the run went on where a
+  // sphere would have passed through, with Hertz's force beyond the overlap it is made for.
+  if (sim.has_bed() && sim.walls()) {
+    post::Json held = post::Json::object();
+    for (const dem::MeshBody& body : sim.walls()->walls().bodies) {
+      if (body.held_steps == 0) continue;
+      held[body.label] = post::Json::object();
+      held[body.label]["particle_steps"] = static_cast<double>(body.held_steps);
+      held[body.label]["deepest_per_radius"] = body.held_deepest;
+      held[body.label]["deepest_at_s"] = body.held_deepest_time;
+      warnings_.push_back(fmt::format(
+          "{}: {} particle-steps of contact were held past its faces (a sphere's centre "
+          "behind the face it struck; deepest {:.3g} of the radius at t = {:.4g} s): there "
+          "the sphere would have passed through the part, and the contact force is Hertz's "
+          "extrapolated past an overlap of one radius (softer particles or a faster part "
+          "than the contact law carries: docs/physics-mesh.md, \"Held faces\")",
+          body.label, body.held_steps, body.held_deepest, body.held_deepest_time));
+    }
+    json_["run"]["mesh_held_past_face"] = held;
+  }
   post::Json warnings = post::Json::array();
   for (const std::string& w : warnings_) warnings.push_back(w);
   json_["warnings"] = warnings;

@@ -228,6 +228,9 @@ void write_mesh_walls(ByteWriter& out, const MeshWalls& walls) {
     out.put_vector(b.touching);
     out.put(b.liquid);
     out.put_vector(b.history);
+    out.put(b.held_steps);
+    out.put(b.held_deepest);
+    out.put(b.held_deepest_time);
   }
 }
 
@@ -248,6 +251,9 @@ void read_mesh_walls(ByteReader& in, MeshWalls& walls, const State& state) {
       if (i >= state.n) in.fail("has a mesh contact with a particle beyond the bed");
     b.liquid = in.get<double>();
     in.get_vector(b.history);
+    b.held_steps = in.get<std::uint64_t>();
+    b.held_deepest = in.get<double>();
+    b.held_deepest_time = in.get<double>();
   }
 }
 

@@ -426,14 +426,15 @@ PassResult forces_impl(const Model& model, State& s, MeshWalls* meshes, bool zer
                                 : pair_pass<Rolling, false, false>(model, s, fused));
   if (meshes) {
     r.mesh = mesh_forces(model, s, *meshes);
-    r.max_ov = std::max(r.max_ov, r.mesh.deepest);
     if (r.mesh.max_sweep > s.max_mesh_sweep) {
       s.max_mesh_sweep = r.mesh.max_sweep;
       s.max_mesh_sweep_speed = r.mesh.max_sweep_speed;
       s.max_mesh_sweep_time = s.time;
     }
   }
-  s.max_overlap_fraction = r.max_ov;
+  // Logged: the deepest of pairs, planes and meshes. Bounded: pairs and planes by
+  // bed.max_overlap; a mesh contact by its own limits (faces hold past d = R, mesh_walls.h).
+  s.max_overlap_fraction = std::max(r.max_ov, r.mesh.deepest);
   s.forces_valid = fused == nullptr;
   if (r.max_ov > model.spec().max_overlap_fraction || r.mesh.exceeded())
     overlap_failure(model, s, r, meshes);

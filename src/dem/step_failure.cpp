@@ -54,26 +54,33 @@ std::string describe_particle(const Model& model, const State& s, std::size_t i)
               "%)",
               part, m.sweep, who, m.speed, model.dt(), kMeshSweepLimit, s.time, m.point.x(),
               m.point.y(), m.point.z(), kMeshSweepLimit * model.dt() / m.sweep));
-    // Which limit: the overlap itself, or the overlap one step on at this approach speed.
+    // Which limit: the overlap itself, or the overlap one step on at this approach speed. A
+    // face holds the sphere until its centre is a radius behind it; an edge or vertex loses
+    // it once the centre crosses (mesh_walls.h).
+    const double overlap_limit = m.face ? kMeshHeldOverlapLimit : kMeshOverlapLimit;
     const std::string limit =
-        m.fraction > kMeshOverlapLimit
-            ? fmt::format("(limit {:.3g})", 2.0 * kMeshOverlapLimit)
+        m.fraction > overlap_limit
+            ? fmt::format("(limit {:.3g})", 2.0 * overlap_limit)
             : fmt::format(
                   "and moves {:.3g} of its radius further per step at this speed, "
-                  "which takes its centre past the surface within the next step",
+                  "which takes it past the limit within the next step",
                   2.0 * (m.ahead - m.fraction));
+    const char* loss =
+        m.face ? "a face holds a sphere pushed past it until its centre is a radius behind "
+                 "the face (Hertz's force extrapolated); beyond that it passes through"
+               : "once its centre crosses the part's surface at an edge or corner it loses "
+                 "the contact and passes through";
     throw NumericalError(
         s.time,
         fmt::format("dem: {} is {:.3g} of its radius into {} {} at t = {:.6g} s, contact "
-                    "point ({:.4g}, {:.4g}, {:.4g}) m, approaching the part at {:.3g} m/s: once "
-                    "its centre crosses the part's surface it loses the contact and passes "
-                    "through; likely cause: the particles pushed against the part are stronger "
+                    "point ({:.4g}, {:.4g}, {:.4g}) m, approaching the part at {:.3g} m/s: {}; "
+                    "likely cause: the particles pushed against the part are stronger "
                     "than their contact stiffness carries (stiff bonds or a soft shear "
                     "modulus), or a part or particle faster than dt allows (dt = {:.3g} s, "
                     "Rayleigh time {:.3g} s); raise the particles' shear modulus, reduce the "
                     "speed or dt",
                     who, 2.0 * m.fraction, part, limit, s.time, m.point.x(), m.point.y(),
-                    m.point.z(), m.approach, model.dt(), est.rayleigh_time));
+                    m.point.z(), m.approach, loss, model.dt(), est.rayleigh_time));
   }
   const bool pair = r.worst.ov >= max_ov * 0.999 && r.worst.a != kNone && r.worst.b != kNone;
   if (pair) {

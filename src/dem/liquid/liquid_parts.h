@@ -15,8 +15,9 @@ namespace tilth::dem {
 // - a liquid particle touching a part gives it all its liquid at once and is spent (removed
 //   by the next neighbour rebuild, counted in State::spent). Why at once and not at SPEC's
 //   absorption rate: with the agent's G = 1e4 Pa a droplet at 5 m/s sinks past its own
-//   radius into steel (Hertz: d/R = 1.4) within the 1 ms t_a needs, and passes through;
-//   its restitution against anything, 0.01, says it does not rebound.
+//   radius into steel (Hertz: d/R = 1.4) within the 1 ms t_a needs (a face holds it there,
+//   mesh_contact.h, but its force is Hertz's far past its range); its restitution against
+//   anything, 0.01, says it does not rebound.
 // - the film gives dt / t_a of itself per step (SPEC's absorption constant) to the solid
 //   particles touching the part, in equal shares, each up to saturation; what they cannot
 //   take stays on the part. The liquid arrives with the part's velocity at the particle.

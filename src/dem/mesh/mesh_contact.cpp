@@ -34,11 +34,19 @@ bool in_normal_cone(const Vec3& d, std::span<const Vec3> dirs) {
   return true;
 }
 
+// Whether the sphere touched face t's flat patch in the last step (`held` sorted).
+bool is_held(const TriangleMesh& mesh, std::uint32_t t, std::span<const std::uint32_t> held) {
+  if (held.empty()) return false;
+  const std::uint32_t patch = mesh.triangle_patch(t);
+  return patch != TriangleMesh::kNone &&
+         std::binary_search(held.begin(), held.end(), feature_key(FeatureKind::kPatch, patch));
+}
+
 }  // namespace
 
 std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, double radius,
-                                 double skin, MeshQueryScratch& scratch,
-                                 std::span<MeshContact> out) {
+                                 double skin, MeshQueryScratch& scratch, std::span<MeshContact> out,
+                                 std::span<const std::uint32_t> held) {
   const MeshGrid& grid = mesh.grid();
   const double reach = radius + skin;
   std::size_t n = grid.query(centre, reach, scratch.tris);
@@ -47,12 +55,14 @@ std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
     n = grid.query(centre, reach, scratch.tris);
   }
   return sphere_mesh_contacts(mesh, centre, radius, skin,
-                              std::span<const std::uint32_t>(scratch.tris.data(), n), scratch, out);
+                              std::span<const std::uint32_t>(scratch.tris.data(), n), scratch, out,
+                              held);
 }
 
 std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, double radius,
                                  double skin, std::span<const std::uint32_t> candidate_tris,
-                                 MeshQueryScratch& scratch, std::span<MeshContact> out) {
+                                 MeshQueryScratch& scratch, std::span<MeshContact> out,
+                                 std::span<const std::uint32_t> held) {
   const double reach = radius + skin;
   const double reach2 = reach * reach;
   const auto nt = static_cast<std::uint32_t>(mesh.num_triangles());
@@ -71,9 +81,15 @@ std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
     const TriClosest tc =
         closest_point_on_triangle(centre, a, mesh.vertex(f[1]), mesh.vertex(f[2]));
     Candidate c{tc.point, 0.0, 0, t, kPending};
-    if (tc.region == TriRegion::kFace) {
+    // A held face (header) is kept while the centre is less than R behind it and over the
+    // closed triangle (its projection on an edge or vertex too: the patch's seams).
+    const bool held_face =
+        !(s > 0.0) && s > -radius && is_held(mesh, t, held) &&
+        (tc.region == TriRegion::kFace ||
+         (tc.point - (centre - s * n)).squaredNorm() <= 1e-24 * radius * radius);
+    if (tc.region == TriRegion::kFace || held_face) {
       // 2. Outside test for faces; the plane distance is exact for a face interior.
-      if (!(s > 0.0)) continue;
+      if (!(s > 0.0) && !held_face) continue;
       c.point = centre - s * n;
       c.dist2 = s * s;
       c.feature = t;
@@ -149,7 +165,8 @@ std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
       // was found on (exact for faces; equal to round-off for edges and vertices).
       const Vec3& n = mesh.normal(c.triangle);
       const double s = (centre - mesh.vertex(mesh.triangle(c.triangle)[0])).dot(n);
-      if (!(s > 0.0)) continue;
+      if (!(s > 0.0) && !(c.feature < nt && s > -radius && is_held(mesh, c.triangle, held)))
+        continue;
       m.point = centre - s * n;
       m.normal = n;
       m.overlap = radius - s;

@@ -8,7 +8,8 @@
 //     a feature seen from several triangles is one candidate.
 //  2. Outside test (one-sided walls): with d = c - q, keep a face if d.n > 0, an edge if
 //     d.N_e > 0 (N_e = sum of its face normals), a vertex if d.N_v > 0 (angle-weighted
-//     pseudo-normal, Baerentzen and Aanaes 2005). Spheres behind a face get no contact.
+//     pseudo-normal, Baerentzen and Aanaes 2005). Spheres behind a face get no contact,
+//     except where the face's flat patch is `held` (below).
 //  3. Local-closest test: an edge or vertex candidate is a contact only if q is a local
 //     closest point of the whole surface, i.e. d lies in the feature's normal cone:
 //     d.t <= tol |d| for every direction t from the feature into its faces (edges) or
@@ -26,6 +27,12 @@
 // Consequences: a sphere at a convex edge or vertex gets one contact along c - q; in a
 // concave corner, one contact per face (patch) it touches; never two on one plane.
 // Normals: a face contact uses the face normal, edge and vertex contacts d / |d|.
+// Held patches: a sphere pressed so hard into a part that its centre crosses a face would
+// lose the contact there and pass through (a fast blade striking SPEC M2's soft soil and
+// straw does it). So a face whose patch the sphere touched in the last step (its key in
+// `held`, from the contact history) stays a contact while the centre is less than R
+// behind it, with overlap R - s > R (s < 0 the signed distance) and the face's normal: the
+// sphere is pushed back out the side it came from. Nothing changes for a sphere in front.
 #pragma once
 
 #include <cstddef>
@@ -84,14 +91,17 @@ struct MeshQueryScratch {
 // contacts, sorted by feature key, and returns how many there are (if more than
 // out.size(), grow and call again: the count is then an upper bound). wall_velocity is
 // set to zero. Const on the mesh: concurrent calls need one scratch each.
+// `held`: the patch feature keys (FeatureKind::kPatch) the sphere was in contact with in the
+// last step, sorted (the held patches above); empty: none.
 std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, double radius,
-                                 double skin, MeshQueryScratch& scratch,
-                                 std::span<MeshContact> out);
+                                 double skin, MeshQueryScratch& scratch, std::span<MeshContact> out,
+                                 std::span<const std::uint32_t> held = {});
 
 // Same, with the candidate triangles given (e.g. kept from a broad-phase query made
 // with a larger skin at the last neighbour-list rebuild).
 std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, double radius,
                                  double skin, std::span<const std::uint32_t> candidate_tris,
-                                 MeshQueryScratch& scratch, std::span<MeshContact> out);
+                                 MeshQueryScratch& scratch, std::span<MeshContact> out,
+                                 std::span<const std::uint32_t> held = {});
 
 }  // namespace tilth::dem

@@ -45,9 +45,10 @@ void MeshWall::to_world(std::span<MeshContact> out) const {
 }
 
 std::size_t MeshWall::contacts(const Vec3& centre, double radius, double skin,
-                               MeshQueryScratch& scratch, std::span<MeshContact> out) const {
+                               MeshQueryScratch& scratch, std::span<MeshContact> out,
+                               std::span<const std::uint32_t> held) const {
   const std::size_t n =
-      sphere_mesh_contacts(*mesh_, inv_pose_ * centre, radius, skin, scratch, out);
+      sphere_mesh_contacts(*mesh_, inv_pose_ * centre, radius, skin, scratch, out, held);
   to_world(out.first(std::min(n, out.size())));
   return n;
 }
@@ -59,9 +60,10 @@ std::size_t MeshWall::candidates(const Vec3& centre, double radius,
 
 std::size_t MeshWall::contacts(const Vec3& centre, double radius, double skin,
                                std::span<const std::uint32_t> candidate_tris,
-                               MeshQueryScratch& scratch, std::span<MeshContact> out) const {
-  const std::size_t n =
-      sphere_mesh_contacts(*mesh_, inv_pose_ * centre, radius, skin, candidate_tris, scratch, out);
+                               MeshQueryScratch& scratch, std::span<MeshContact> out,
+                               std::span<const std::uint32_t> held) const {
+  const std::size_t n = sphere_mesh_contacts(*mesh_, inv_pose_ * centre, radius, skin,
+                                             candidate_tris, scratch, out, held);
   to_world(out.first(std::min(n, out.size())));
   return n;
 }

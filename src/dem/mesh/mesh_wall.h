@@ -44,7 +44,7 @@ class MeshWall {
   // Contacts of a sphere (world centre, radius, skin) with this wall, world frame, with
   // wall_velocity filled in. Same conventions as sphere_mesh_contacts().
   std::size_t contacts(const Vec3& centre, double radius, double skin, MeshQueryScratch& scratch,
-                       std::span<MeshContact> out) const;
+                       std::span<MeshContact> out, std::span<const std::uint32_t> held = {}) const;
   // Candidate triangles for a sphere (world centre; pass radius + skin) from the grid.
   std::size_t candidates(const Vec3& centre, double radius, std::span<std::uint32_t> out) const;
   // m, signed distance from world point p to the surface: negative inside a closed,
@@ -54,7 +54,7 @@ class MeshWall {
   // Contacts from candidate triangles kept earlier (see candidates()).
   std::size_t contacts(const Vec3& centre, double radius, double skin,
                        std::span<const std::uint32_t> candidate_tris, MeshQueryScratch& scratch,
-                       std::span<MeshContact> out) const;
+                       std::span<MeshContact> out, std::span<const std::uint32_t> held = {}) const;
 
  private:
   void to_world(std::span<MeshContact> out) const;

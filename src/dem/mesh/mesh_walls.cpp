@@ -39,6 +39,8 @@ namespace {
 // the deeper overlap of the two.
 void keep_riskier(MeshOverlap& into, const MeshOverlap& c) {
   const double deepest = std::max(into.deepest, c.deepest);
+  const std::uint64_t held = into.held + c.held;
+  const double held_deepest = std::max(into.held_deepest, c.held_deepest);
   const bool swept = c.max_sweep > into.max_sweep;
   const double ms = swept ? c.max_sweep : into.max_sweep;
   const double mv = swept ? c.max_sweep_speed : into.max_sweep_speed;
@@ -46,6 +48,8 @@ void keep_riskier(MeshOverlap& into, const MeshOverlap& c) {
   into.deepest = deepest;
   into.max_sweep = ms;
   into.max_sweep_speed = mv;
+  into.held = held;
+  into.held_deepest = held_deepest;
 }
 
 template <class Rolling>
@@ -128,10 +132,21 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
       const std::uint32_t i = mw.candidates[static_cast<std::size_t>(q)];
       const double ri = s.radius[i];
       const Vec3 centre(s.x[i], mw.image_y[static_cast<std::size_t>(q)], s.z[i]);
-      std::size_t n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer);
+      // The patches this particle touched last step (history keys are id << 32 | feature,
+      // sorted): they hold it if its centre has crossed them (mesh_contact.h).
+      t.held.clear();
+      const std::uint64_t first = static_cast<std::uint64_t>(s.id[i]) << 32;
+      for (auto it = std::lower_bound(
+               b.history.begin(), b.history.end(), first,
+               [](const MeshBody::History&e, std::uint64_t kk) { return e.key < kk; });
+           it != b.history.end() && (it->key >> 32) == s.id[i]; ++it) {
+        const auto feature = static_cast<std::uint32_t>(it->key);
+        if (feature_kind(feature) == FeatureKind::kPatch) t.held.push_back(feature);
+      }
+      std::size_t n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer, t.held);
       if (n_hit > t.buffer.size()) {
         t.buffer.resize(2 * n_hit);
-        n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer);
+        n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer, t.held);
       }
       double* sum = &mw.sums[7 * static_cast<std::size_t>(q)];
       for (std::size_t k = 0; k < n_hit; ++k) {
@@ -189,8 +204,15 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
         const double speed =
             std::sqrt(std::max(0.0, v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - vn * vn));
         const double sweep = caught ? 0.0 : speed * dt / ri;
-        const double risk = std::max(
-            {fraction / kMeshOverlapLimit, ahead / kMeshCrossingLimit, sweep / kMeshSweepLimit});
+        // A face's contact is held past it; an edge's or a vertex's is lost at d = R.
+        const bool face = feature_kind(mc.feature) == FeatureKind::kPatch;
+        const double risk = std::max({fraction / (face ? kMeshHeldOverlapLimit : kMeshOverlapLimit),
+                                      ahead / (face ? kMeshHeldCrossingLimit : kMeshCrossingLimit),
+                                      sweep / kMeshSweepLimit});
+        if (d > ri) {
+          ++mine.held;
+          mine.held_deepest = std::max(mine.held_deepest, d / ri);
+        }
         mine.deepest = std::max(mine.deepest, fraction);
         if (sweep > mine.max_sweep) {
           mine.max_sweep = sweep;
@@ -198,13 +220,20 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
         }
         if (risk > mine.risk) {
           const double ms = mine.max_sweep, mv = mine.max_sweep_speed;
-          mine = MeshOverlap{mine.deepest, risk, fraction, ahead, i,  body,
-                             cp,           vn,   sweep,    speed, ms, mv};
+          const std::uint64_t nh = mine.held;
+          const double hd = mine.held_deepest;
+          mine = MeshOverlap{mine.deepest, risk,  fraction, ahead, i,    body, cp, vn,
+                             sweep,        speed, ms,       mv,    face, nh,   hd};
         }
       }
     }
 #pragma omp critical(tilth_mesh_deepest)
     keep_riskier(deepest, mine);
+  }
+  b.held_steps += deepest.held;
+  if (deepest.held_deepest > b.held_deepest) {
+    b.held_deepest = deepest.held_deepest;
+    b.held_deepest_time = s.time;
   }
   Wrench wr;
   b.touching.clear();

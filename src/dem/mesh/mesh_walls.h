@@ -31,6 +31,10 @@ struct MeshBody {
     double s[3];  // m
   };
   std::vector<History> history, next;
+  // Contacts held past a face (overlap beyond R, mesh_contact.h "Held patches") over the
+  // run: particle-steps, and the deepest overlap d / R with its time.
+  std::uint64_t held_steps = 0;
+  double held_deepest = 0.0, held_deepest_time = 0.0;  // -, s
 };
 
 struct MeshWalls {
@@ -40,6 +44,7 @@ struct MeshWalls {
     MeshQueryScratch scratch;
     std::vector<MeshContact> buffer = std::vector<MeshContact>(16);
     std::vector<MeshBody::History> next;  // new history entries found by this thread
+    std::vector<std::uint32_t> held;      // the patches one particle touched last step
   };
   std::vector<PerThread> threads;
   std::vector<std::uint32_t> candidates;  // particles in a mesh's bounding box
@@ -59,6 +64,10 @@ struct MeshWalls {
 // (d + v_n dt) / (2 R) accepted, the overlap one step on at the present approach speed v_n.
 inline constexpr double kMeshOverlapLimit = 0.45;
 inline constexpr double kMeshCrossingLimit = 0.5;
+// A contact on a face (its flat patch) is held past the face until the centre is R behind
+// it (mesh_contact.h "Held patches"): the same two limits, scaled to that loss at d = 2 R.
+inline constexpr double kMeshHeldOverlapLimit = 0.9;
+inline constexpr double kMeshHeldCrossingLimit = 1.0;
 // kMeshSweepLimit: largest |v_t| dt / R accepted (v_t: the sliding part of the relative
 // velocity at the contact), how far the part's surface moves past the particle in one step.
 // Why: a 2000 r/min rotor at 2.5e-4 s slides a whole radius per step; at 0.26 radius per
@@ -84,6 +93,9 @@ struct MeshOverlap {
   double speed = 0.0;              // m/s, its |v_t|
   double max_sweep = 0.0;          // -, largest |v_t| dt / R of the step, any contact
   double max_sweep_speed = 0.0;    // m/s, the |v_t| of that contact
+  bool face = false;               // the riskiest contact is on a face (held limits)
+  std::uint64_t held = 0;          // contacts of the step held past a face
+  double held_deepest = 0.0;       // -, their deepest d / R
   bool exceeded() const { return risk > 1.0; }
 };
 

@@ -58,9 +58,10 @@ double total(const Model& model, const State& s, const MeshWalls& w) {
 
 // The SPEC agent (G = 1e4 Pa) is so soft that steel barely slows it. Without the liquid
 // model it stops in front of the plate up to about 5 m/s (0.68 of its radius deep); at 10
-// and 15 m/s its centre would cross the face within a step, which stops the run with a
-// diagnosis naming the particle and the part. With the liquid model the droplet is caught
-// on first contact at every speed and its whole mass becomes the plate's film.
+// and 15 m/s its centre crosses the face (1.19 and 1.65 of its radius deep), where the face
+// holds it (dem/mesh/mesh_contact.h "Held patches") and pushes it back out in front. With
+// the liquid model the droplet is caught on first contact at every speed and its whole mass
+// becomes the plate's film.
 TEST(LiquidOnParts, DropletHittingAPartIsCaughtInsteadOfPassingThrough) {
   for (double speed : {2.0, 5.0, 10.0, 15.0})
     for (bool liquid : {false, true}) {
@@ -89,9 +90,12 @@ TEST(LiquidOnParts, DropletHittingAPartIsCaughtInsteadOfPassingThrough) {
         EXPECT_EQ(s.spent, 1u);
         EXPECT_EQ(liquid_on_parts(w), m0);  // all of it, exactly
       } else if (speed >= 10.0) {
-        EXPECT_NE(failure.find("particle 0 (liquid, sphere, radius 5 mm) is "), std::string::npos)
-            << "deepest d/R " << deepest << ", particles left " << s.n;
-        EXPECT_NE(failure.find("into the plate"), std::string::npos) << failure;
+        EXPECT_EQ(failure, "");
+        EXPECT_GT(deepest, 1.0) << "its centre crossed the face";
+        EXPECT_LT(deepest, 1.8);
+        EXPECT_GT(w.bodies[0].held_steps, 0u);
+        EXPECT_EQ(s.n, 1u);
+        EXPECT_GT(s.z[0], kPartZ) << "held, and pushed back out in front of the plate";
       } else {
         // It comes to rest on the plate (e = 0.01), its centre in front of the face.
         EXPECT_EQ(failure, "");

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <random>
+#include <vector>
 
 #include "dem/mesh/mesh_contact.h"
 #include "mesh_fixtures.h"
@@ -164,6 +165,33 @@ TEST(MeshContact, BehindAFaceAndBeyondReachGiveNothing) {
   const Query s = collide(m, Vec3(0.5, 0.5, 1.11), 0.1, 0.02);
   ASSERT_EQ(s.n, 1u);  // within the skin: reported with negative overlap
   EXPECT_NEAR(s.c[0].overlap, -0.01, 1e-14);
+}
+
+// A face the sphere touched last step (its patch key held) stays a contact while the centre
+// is less than R behind it: overlap R - s > R along the face's normal, pushing the sphere
+// back out the side it came from; a face not held, or a centre R behind, gives nothing.
+TEST(MeshContact, AHeldFaceKeepsASphereWhoseCentreCrossedIt) {
+  const TriangleMesh m = test::box(Vec3(0, 0, 0), Vec3(1, 1, 1), false).build();
+  const double r = 0.1;
+  const Vec3 centre(0.5, 0.5, 0.97);  // 3 cm inside, under the top face z = 1
+  // The top face's patch: the key of the contact a sphere just above it gets.
+  const Query above = collide(m, Vec3(0.5, 0.5, 1.05), r);
+  ASSERT_EQ(above.n, 1u);
+  const std::uint32_t top = above.c[0].feature;
+  ASSERT_EQ(feature_kind(top), FeatureKind::kPatch);
+  EXPECT_EQ(collide(m, centre, r).n, 0u);  // not held: the contact is lost
+
+  MeshQueryScratch scratch;
+  std::vector<MeshContact> out(8);
+  const std::vector<std::uint32_t> held{top};
+  const std::size_t n = sphere_mesh_contacts(m, centre, r, 0.0, scratch, out, held);
+  ASSERT_EQ(n, 1u);
+  EXPECT_EQ(out[0].feature, top);
+  EXPECT_NEAR(out[0].overlap, r + 0.03, 1e-14);
+  EXPECT_NEAR((out[0].normal - Vec3::UnitZ()).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((out[0].point - Vec3(0.5, 0.5, 1.0)).norm(), 0.0, 1e-14);
+  // A whole radius behind the face the hold ends.
+  EXPECT_EQ(sphere_mesh_contacts(m, Vec3(0.5, 0.5, 0.899), r, 0.0, scratch, out, held), 0u);
 }
 
 TEST(MeshContact, EdgeToFaceTransitionIsContinuous) {

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -70,44 +71,78 @@ double max_abs(const std::vector<double>& a) {
   return m;
 }
 
-// How deep a sphere of the soft test material gets into a floor at 25 m/s: 1.3 R (0.86 R
-// at 15 m/s). Against the analytic plane that is only an overlap (0.55 of 2 R, let
-// through by a bound of 1); against a mesh the sphere's centre would cross the face, where
-// the mesh loses the contact, so the step stops at d = 0.9 R with a diagnosis instead of
-// letting the sphere through.
-TEST(DemMeshWall, SphereAboutToPassThroughAMeshStopsTheRun) {
-  for (bool mesh : {false, true}) {
-    ModelSpec spec = test::one_material(1.0e6, 0.38, 2300, 0.5, 0.4, 0.1, 2e-6);
-    spec.max_overlap_fraction = 1.0;
-    spec.max_speed = 100.0;
-    if (!mesh) spec.planes.push_back({"floor", Vec3::Zero(), Vec3::UnitZ(), 0});
-    Model model(spec);
-    State s;
-    s.add_sphere(Vec3(0.01, 0.02, kR + 1e-4), kR, 2300, 0, Vec3(0, 0, -25.0));
-    MeshWalls walls;
-    if (mesh) walls.add(plane_mesh(8, 0.2), 0, Vec3::Zero(), "the test floor");
-    double deepest = 0.0;
-    try {
-      for (int k = 0; k < 2000; ++k) {
-        step(model, s, mesh ? &walls : nullptr);
-        deepest = std::max(deepest, 2.0 * s.max_overlap_fraction);
-      }
-      std::printf("analytic plane: deepest d/R %.4f\n", deepest);
-      EXPECT_FALSE(mesh) << "went through the mesh, deepest d/R " << deepest;
-      EXPECT_GT(deepest, 1.0) << "the plane lets the sphere sink past its radius";
-      EXPECT_GT(s.vz[0], 0.0) << "and throws it back";
-    } catch (const NumericalError& e) {
-      std::printf("mesh: stopped after d/R %.4f: %s\n", deepest, e.what());
-      EXPECT_TRUE(mesh) << e.what();
-      // The message names the particle (id, material, kind, radius), the part and the point.
-      const std::string what = e.what();
-      EXPECT_NE(what.find("particle 0 (m, sphere, radius 10 mm)"), std::string::npos) << what;
-      EXPECT_NE(what.find("of its radius into the test floor"), std::string::npos) << what;
-      EXPECT_NE(what.find("contact point (0.01, 0.02, "), std::string::npos) << what;
-      EXPECT_LE(deepest, 0.9);
-      EXPECT_GT(deepest, 0.8);
+// A sphere of the soft test material driven into a floor at `speed`: the deepest d / R it
+// reaches (2000 steps of 2 us), whether it was thrown back, and the error if the run stopped.
+struct DeepImpact {
+  double deepest = 0.0;
+  bool thrown_back = false;
+  std::string error;
+  std::uint64_t held_steps = 0;
+  double held_deepest = 0.0;
+};
+
+DeepImpact deep_impact(bool mesh, double speed) {
+  ModelSpec spec = test::one_material(1.0e6, 0.38, 2300, 0.5, 0.4, 0.1, 2e-6);
+  spec.max_overlap_fraction = 1.0;
+  spec.max_speed = 100.0;
+  if (!mesh) spec.planes.push_back({"floor", Vec3::Zero(), Vec3::UnitZ(), 0});
+  Model model(spec);
+  State s;
+  s.add_sphere(Vec3(0.01, 0.02, kR + 1e-4), kR, 2300, 0, Vec3(0, 0, -speed));
+  MeshWalls walls;
+  if (mesh) walls.add(plane_mesh(8, 0.2), 0, Vec3::Zero(), "the test floor");
+  DeepImpact r;
+  try {
+    for (int k = 0; k < 2000; ++k) {
+      step(model, s, mesh ? &walls : nullptr);
+      r.deepest = std::max(r.deepest, 2.0 * s.max_overlap_fraction);
     }
+    r.thrown_back = s.vz[0] > 0.0 && s.z[0] > 0.0;
+  } catch (const NumericalError& e) {
+    r.error = e.what();
   }
+  if (mesh) {
+    r.held_steps = walls.bodies[0].held_steps;
+    r.held_deepest = walls.bodies[0].held_deepest;
+  }
+  return r;
+}
+
+// How deep a sphere of the soft test material gets into a floor at 25 m/s: 1.3 R. Its
+// centre crosses the face; the mesh holds it there (mesh_contact.h "Held patches": the face
+// it touched stays a contact while the centre is less than R behind it), so it feels the
+// analytic plane's force all the way and is thrown back the same.
+TEST(DemMeshWall, AMeshFaceHoldsASpherePastItsCentreAsTheAnalyticPlaneDoes) {
+  const DeepImpact plane = deep_impact(false, 25.0), mesh = deep_impact(true, 25.0);
+  std::printf("25 m/s: deepest d/R plane %.6f, mesh %.6f (held %llu steps, deepest %.6f)\n",
+              plane.deepest, mesh.deepest, static_cast<unsigned long long>(mesh.held_steps),
+              mesh.held_deepest);
+  ASSERT_TRUE(plane.error.empty()) << plane.error;
+  ASSERT_TRUE(mesh.error.empty()) << mesh.error;
+  EXPECT_GT(plane.deepest, 1.2) << "the sphere sinks past its radius";
+  EXPECT_NEAR(mesh.deepest, plane.deepest, 1e-9 * plane.deepest);
+  EXPECT_TRUE(plane.thrown_back);
+  EXPECT_TRUE(mesh.thrown_back) << "held, not passed through";
+  EXPECT_GT(mesh.held_steps, 0u);
+  EXPECT_NEAR(mesh.held_deepest, mesh.deepest, 1e-9);
+}
+
+// At 45 m/s the same sphere would reach about 2.1 R: past 1.8 R (0.9 of its diameter) the
+// step stops with a diagnosis instead of letting the held sphere reach R behind the face,
+// where the hold ends and it would pass through. The analytic plane lets it through (bound 1).
+TEST(DemMeshWall, SphereAboutToPassThroughAMeshFaceStopsTheRun) {
+  const DeepImpact mesh = deep_impact(true, 45.0);
+  std::printf("45 m/s: mesh stopped after d/R %.4f: %s\n", mesh.deepest, mesh.error.c_str());
+  ASSERT_FALSE(mesh.error.empty()) << "went through the mesh, deepest d/R " << mesh.deepest;
+  // The message names the particle (id, material, kind, radius), the part and the point.
+  EXPECT_NE(mesh.error.find("particle 0 (m, sphere, radius 10 mm)"), std::string::npos)
+      << mesh.error;
+  EXPECT_NE(mesh.error.find("of its radius into the test floor"), std::string::npos) << mesh.error;
+  EXPECT_NE(mesh.error.find("contact point (0.01, 0.02, "), std::string::npos) << mesh.error;
+  EXPECT_NE(mesh.error.find("a face holds a sphere pushed past it"), std::string::npos)
+      << mesh.error;
+  EXPECT_LE(mesh.deepest, 1.8);
+  EXPECT_GT(mesh.deepest, 1.6);
 }
 
 TEST(DemMeshWall, TriangulatedPlaneFeelsLikeAnalyticPlane) {
