@@ -23,7 +23,8 @@ namespace {
 
 constexpr char kMagic[8] = {'T', 'I', 'L', 'T', 'H', 'C', 'K', 'P'};
 // Raised whenever what a checkpoint holds changes, so that an older build's checkpoint is
-// refused as such rather than misread (2: the seedbed metrics' start and the contacts held past a part's face, 2026-12-25).
+// refused as such rather than misread (2, 2026-12-25: the seedbed metrics' start and the
+// contacts held past a part's face).
 constexpr std::uint32_t kFormatVersion = 2;
 
 // Settings a resume may change: how far to run and how often to checkpoint.

@@ -54,22 +54,17 @@ std::string describe_particle(const Model& model, const State& s, std::size_t i)
               "%)",
               part, m.sweep, who, m.speed, model.dt(), kMeshSweepLimit, s.time, m.point.x(),
               m.point.y(), m.point.z(), kMeshSweepLimit * model.dt() / m.sweep));
-    // Which limit: the overlap itself, or the overlap one step on at this approach speed. A
-    // face holds the sphere until its centre is a radius behind it; an edge or vertex loses
-    // it once the centre crosses (mesh_walls.h).
-    const double overlap_limit = m.face ? kMeshHeldOverlapLimit : kMeshOverlapLimit;
+    // Which limit: the overlap itself, or the overlap one step on at this approach speed.
     const std::string limit =
-        m.fraction > overlap_limit
-            ? fmt::format("(limit {:.3g})", 2.0 * overlap_limit)
+        m.fraction > kMeshOverlapLimit
+            ? fmt::format("(limit {:.3g})", 2.0 * kMeshOverlapLimit)
             : fmt::format(
                   "and moves {:.3g} of its radius further per step at this speed, "
                   "which takes it past the limit within the next step",
                   2.0 * (m.ahead - m.fraction));
     const char* loss =
-        m.face ? "a face holds a sphere pushed past it until its centre is a radius behind "
-                 "the face (Hertz's force extrapolated); beyond that it passes through"
-               : "once its centre crosses the part's surface at an edge or corner it loses "
-                 "the contact and passes through";
+        "the part holds a sphere pushed past its surface until the centre is a radius behind "
+        "the face (Hertz's force extrapolated); beyond that it passes through";
     throw NumericalError(
         s.time,
         fmt::format("dem: {} is {:.3g} of its radius into {} {} at t = {:.6g} s, contact "

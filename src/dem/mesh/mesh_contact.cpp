@@ -69,6 +69,7 @@ std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
   const auto ne = static_cast<std::uint32_t>(mesh.num_edges());
   std::vector<Candidate>& cands = scratch.candidates;
   cands.clear();
+  scratch.behind_a_face = false;
 
   // 1. Candidates: closest feature of each triangle within reach, one per mesh feature.
   for (std::uint32_t t : candidate_tris) {
@@ -83,10 +84,11 @@ std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
     Candidate c{tc.point, 0.0, 0, t, kPending};
     // A held face (header) is kept while the centre is less than R behind it and over the
     // closed triangle (its projection on an edge or vertex too: the patch's seams).
-    const bool held_face =
-        !(s > 0.0) && s > -radius && is_held(mesh, t, held) &&
-        (tc.region == TriRegion::kFace ||
-         (tc.point - (centre - s * n)).squaredNorm() <= 1e-24 * radius * radius);
+    const bool behind = !(s > 0.0) && s > -radius &&
+                        (tc.region == TriRegion::kFace ||
+                         (tc.point - (centre - s * n)).squaredNorm() <= 1e-24 * radius * radius);
+    scratch.behind_a_face = scratch.behind_a_face || behind;
+    const bool held_face = behind && is_held(mesh, t, held);
     if (tc.region == TriRegion::kFace || held_face) {
       // 2. Outside test for faces; the plane distance is exact for a face interior.
       if (!(s > 0.0) && !held_face) continue;

@@ -33,6 +33,8 @@
 // `held`, from the contact history) stays a contact while the centre is less than R
 // behind it, with overlap R - s > R (s < 0 the signed distance) and the face's normal: the
 // sphere is pushed back out the side it came from. Nothing changes for a sphere in front.
+// (The caller, mesh_walls.cpp, also holds the patches around an edge or corner the sphere
+// touched, so one driven over a blade's edge into the blade is pushed back out too.)
 #pragma once
 
 #include <cstddef>
@@ -80,6 +82,9 @@ struct MeshQueryScratch {
   };
   std::vector<std::uint32_t> tris;
   std::vector<Candidate> candidates;
+  // Set by a query: the centre was less than R behind a face, over it (a held face would
+  // have been a contact). Why: the caller looks up the held patches only then.
+  bool behind_a_face = false;
   MeshQueryScratch() {
     tris.resize(256);
     candidates.reserve(64);

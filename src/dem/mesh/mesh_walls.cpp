@@ -132,21 +132,48 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
       const std::uint32_t i = mw.candidates[static_cast<std::size_t>(q)];
       const double ri = s.radius[i];
       const Vec3 centre(s.x[i], mw.image_y[static_cast<std::size_t>(q)], s.z[i]);
-      // The patches this particle touched last step (history keys are id << 32 | feature,
-      // sorted): they hold it if its centre has crossed them (mesh_contact.h).
-      t.held.clear();
-      const std::uint64_t first = static_cast<std::uint64_t>(s.id[i]) << 32;
-      for (auto it = std::lower_bound(
-               b.history.begin(), b.history.end(), first,
-               [](const MeshBody::History&e, std::uint64_t kk) { return e.key < kk; });
-           it != b.history.end() && (it->key >> 32) == s.id[i]; ++it) {
-        const auto feature = static_cast<std::uint32_t>(it->key);
-        if (feature_kind(feature) == FeatureKind::kPatch) t.held.push_back(feature);
-      }
-      std::size_t n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer, t.held);
+      std::size_t n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer);
       if (n_hit > t.buffer.size()) {
         t.buffer.resize(2 * n_hit);
-        n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer, t.held);
+        n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer);
+      }
+      // A centre behind a face: the patches this particle touched last step hold it
+      // (mesh_contact.h), looked up only then (history keys are id << 32 | feature, sorted).
+      // An edge or corner it touched holds it by the patches of the faces around it: so a
+      // sphere driven over a blade's edge into the blade is pushed back out.
+      if (t.scratch.behind_a_face) {
+        t.held.clear();
+        const TriangleMesh& tm = b.wall.mesh();
+        const std::uint64_t first = static_cast<std::uint64_t>(s.id[i]) << 32;
+        for (auto it = std::lower_bound(
+                 b.history.begin(), b.history.end(), first,
+                 [](const MeshBody::History&e, std::uint64_t kk) { return e.key < kk; });
+             it != b.history.end() && (it->key >> 32) == s.id[i]; ++it) {
+          const auto feature = static_cast<std::uint32_t>(it->key);
+          const std::uint32_t index = feature_index(feature);
+          switch (feature_kind(feature)) {
+            case FeatureKind::kPatch:
+              t.held.push_back(feature);
+              break;
+            case FeatureKind::kEdge:
+              for (std::uint32_t f : tm.edge_faces(index))
+                t.held.push_back(feature_key(FeatureKind::kPatch, tm.triangle_patch(f)));
+              break;
+            case FeatureKind::kVertex:
+              for (std::uint32_t f : tm.vertex_faces(index))
+                t.held.push_back(feature_key(FeatureKind::kPatch, tm.triangle_patch(f)));
+              break;
+          }
+        }
+        std::sort(t.held.begin(), t.held.end());
+        t.held.erase(std::unique(t.held.begin(), t.held.end()), t.held.end());
+        if (!t.held.empty()) {
+          n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer, t.held);
+          if (n_hit > t.buffer.size()) {
+            t.buffer.resize(2 * n_hit);
+            n_hit = b.wall.contacts(centre, ri, 0.0, t.scratch, t.buffer, t.held);
+          }
+        }
       }
       double* sum = &mw.sums[7 * static_cast<std::size_t>(q)];
       for (std::size_t k = 0; k < n_hit; ++k) {
@@ -204,11 +231,9 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
         const double speed =
             std::sqrt(std::max(0.0, v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - vn * vn));
         const double sweep = caught ? 0.0 : speed * dt / ri;
-        // A face's contact is held past it; an edge's or a vertex's is lost at d = R.
-        const bool face = feature_kind(mc.feature) == FeatureKind::kPatch;
-        const double risk = std::max({fraction / (face ? kMeshHeldOverlapLimit : kMeshOverlapLimit),
-                                      ahead / (face ? kMeshHeldCrossingLimit : kMeshCrossingLimit),
-                                      sweep / kMeshSweepLimit});
+        // Every contact is held past the surface by the faces it was on or around (above).
+        const double risk = std::max(
+            {fraction / kMeshOverlapLimit, ahead / kMeshCrossingLimit, sweep / kMeshSweepLimit});
         if (d > ri) {
           ++mine.held;
           mine.held_deepest = std::max(mine.held_deepest, d / ri);
@@ -222,8 +247,8 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
           const double ms = mine.max_sweep, mv = mine.max_sweep_speed;
           const std::uint64_t nh = mine.held;
           const double hd = mine.held_deepest;
-          mine = MeshOverlap{mine.deepest, risk,  fraction, ahead, i,    body, cp, vn,
-                             sweep,        speed, ms,       mv,    face, nh,   hd};
+          mine = MeshOverlap{mine.deepest, risk,  fraction, ahead, i,  body, cp,
+                             vn,           sweep, speed,    ms,    mv, nh,   hd};
         }
       }
     }

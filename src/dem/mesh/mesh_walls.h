@@ -57,17 +57,14 @@ struct MeshWalls {
                   const Vec3& reference_in_mesh = Vec3::Zero(), std::string label = {});
 };
 
-// Limits of a sphere-mesh contact. The mesh query sees a sphere only while its centre is in
-// front of a face, so the overlap cannot pass d = R: a sphere pushed that deep, or moving so
-// fast that its next step takes its centre past the face, silently goes through the part.
+// Limits of a sphere-mesh contact. The mesh query sees a sphere in front of a face, and
+// holds one whose centre crossed a face it (or an edge or corner around it) touched in the
+// last step while the centre is less than R behind the face (mesh_contact.h "Held
+// patches"): past d = 2 R, or sooner where the face ends, it silently goes through the part.
 // kMeshOverlapLimit: largest d / (2 R) accepted. kMeshCrossingLimit: largest
 // (d + v_n dt) / (2 R) accepted, the overlap one step on at the present approach speed v_n.
-inline constexpr double kMeshOverlapLimit = 0.45;
-inline constexpr double kMeshCrossingLimit = 0.5;
-// A contact on a face (its flat patch) is held past the face until the centre is R behind
-// it (mesh_contact.h "Held patches"): the same two limits, scaled to that loss at d = 2 R.
-inline constexpr double kMeshHeldOverlapLimit = 0.9;
-inline constexpr double kMeshHeldCrossingLimit = 1.0;
+inline constexpr double kMeshOverlapLimit = 0.9;
+inline constexpr double kMeshCrossingLimit = 1.0;
 // kMeshSweepLimit: largest |v_t| dt / R accepted (v_t: the sliding part of the relative
 // velocity at the contact), how far the part's surface moves past the particle in one step.
 // Why: a 2000 r/min rotor at 2.5e-4 s slides a whole radius per step; at 0.26 radius per
@@ -93,7 +90,6 @@ struct MeshOverlap {
   double speed = 0.0;              // m/s, its |v_t|
   double max_sweep = 0.0;          // -, largest |v_t| dt / R of the step, any contact
   double max_sweep_speed = 0.0;    // m/s, the |v_t| of that contact
-  bool face = false;               // the riskiest contact is on a face (held limits)
   std::uint64_t held = 0;          // contacts of the step held past a face
   double held_deepest = 0.0;       // -, their deepest d / R
   bool exceeded() const { return risk > 1.0; }

@@ -18,6 +18,7 @@
 #include "dem/model.h"
 #include "dem/state.h"
 #include "dem/step.h"
+#include "mesh/mesh_fixtures.h"
 #include "test_scene.h"
 
 namespace tilth::dem {
@@ -139,10 +140,41 @@ TEST(DemMeshWall, SphereAboutToPassThroughAMeshFaceStopsTheRun) {
       << mesh.error;
   EXPECT_NE(mesh.error.find("of its radius into the test floor"), std::string::npos) << mesh.error;
   EXPECT_NE(mesh.error.find("contact point (0.01, 0.02, "), std::string::npos) << mesh.error;
-  EXPECT_NE(mesh.error.find("a face holds a sphere pushed past it"), std::string::npos)
+  EXPECT_NE(mesh.error.find("the part holds a sphere pushed past its surface"), std::string::npos)
       << mesh.error;
   EXPECT_LE(mesh.deepest, 1.8);
   EXPECT_GT(mesh.deepest, 1.6);
+}
+
+// A sphere driven at 25 m/s onto a convex edge of a box (the line x = 0.1, z = 0 of the
+// block [-0.1, 0.1] x [-0.1, 0.1] x [-0.2, 0]), along the edge's bisector: its centre
+// crosses the edge into the block; the edge it touched holds it by the faces around it
+// (the top and the side), which push it back out, and it leaves on the side it came from.
+TEST(DemMeshWall, AnEdgeHoldsASphereDrivenOverItByTheFacesAroundIt) {
+  ModelSpec spec = test::one_material(1.0e6, 0.38, 2300, 0.5, 0.4, 0.1, 2e-6);
+  spec.max_speed = 100.0;
+  Model model(spec);
+  State s;
+  const Vec3 out = Vec3(1, 0, 1).normalized();  // the edge's bisector
+  const Vec3 edge(0.1, 0.02, 0.0);
+  s.add_sphere(edge + (kR + 1e-4) * out, kR, 2300, 0, -25.0 * out);
+  MeshWalls walls;
+  const test::MeshArrays block = test::box(Vec3(-0.1, -0.1, -0.2), Vec3(0.1, 0.1, 0.0), false);
+  walls.add(std::make_shared<const TriangleMesh>(block.v, block.t), 0, Vec3::Zero(), "the block");
+  double deepest = 0.0, closest = 1.0;
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_NO_THROW(step(model, s, &walls)) << "at step " << k;
+    deepest = std::max(deepest, 2.0 * s.max_overlap_fraction);
+    closest = std::min(closest, (Vec3(s.x[0], s.y[0], s.z[0]) - edge).dot(out));
+  }
+  std::printf(
+      "edge at 25 m/s: deepest d/R %.4f, centre %.3g mm past the edge line, "
+      "held %llu steps\n",
+      deepest, -1e3 * closest, static_cast<unsigned long long>(walls.bodies[0].held_steps));
+  EXPECT_LT(closest, 0.0) << "the centre crossed the edge";
+  EXPECT_GT(walls.bodies[0].held_steps, 0u);
+  EXPECT_GT((Vec3(s.vx[0], s.vy[0], s.vz[0])).dot(out), 0.0) << "thrown back out";
+  EXPECT_GT((Vec3(s.x[0], s.y[0], s.z[0]) - edge).dot(out), kR) << "on the side it came from";
 }
 
 TEST(DemMeshWall, TriangulatedPlaneFeelsLikeAnalyticPlane) {
