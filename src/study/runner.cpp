@@ -84,9 +84,9 @@ std::set<std::string> metric_values(const scene::MetricsSpec& metrics) {
   if (const auto& sb = metrics.seedbed) {
     for (const char* k :
          {"straw_burying_rate", "straw_on_surface_before_kg", "straw_on_surface_after_kg",
-          "surface_flatness_m", "surface_flatness_before_m", "tillage_depth_m",
-          "tillage_stability_pct", "soil_fine_share", "soil_clods", "soil_clods_mass_kg",
-          "soil_largest_clod_m"})
+          "straw_in_squares_before_kg", "straw_in_squares_after_kg", "surface_flatness_m",
+          "surface_flatness_before_m", "tillage_depth_m", "tillage_stability_pct",
+          "soil_fine_share", "soil_clods", "soil_clods_mass_kg", "soil_largest_clod_m"})
       v.insert(std::string("metrics.") + k);
     for (const scene::SeedbedLineSpec& b : sb->bands) {
       v.insert("metrics.tillage_depth_bands_m." + b.name);
