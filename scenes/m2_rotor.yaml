@@ -12,16 +12,18 @@
 # and at 0.48 s with bed.max_overlap 0.75, a soil sphere 0.9 of its radius into a blade
 # (about to pass through it: soil carried up, still bonded, struck at the top). So the
 # clods are all loose spheres here (soil_fine_share 1): issue 14.
-# The pass does not reach its end yet: at t = 2.258 s a straw sphere is 0.9 of its radius
-# into a blade (SPEC's straw, G 1 MPa: a whole 2.4 g straw struck end-on at the tips' 14 m/s
-# overlaps 0.82 of its radius by Hertz impact alone) and the run stops (exit 3) with the
-# metrics of that moment marked partial,
-# before the machine has passed the worked stretch (docs/models/m2_rotor.md). And without
-# a hood the up-cut rotor throws the tilled layer ahead of it: read the burying rate with
-# its straw balance (summary.json warnings).
-# check_scenes: expect exit 3 (a straw sphere struck 0.9 of its radius into a blade at 2.26 s)
+# The pass does not reach its end yet: at t = 2.344 s a soil sphere and a straw sphere are
+# pressed half their radii's sum into each other (bed.max_overlap 0.5) and the run stops
+# (exit 3) with the metrics of that moment marked partial, before the machine has passed the
+# worked stretch (docs/models/m2_rotor.md). (Until the parts held spheres pushed past their
+# surface, docs/physics-mesh.md "Held faces", it stopped at 2.258 s on a straw sphere 0.9 of
+# its radius into a blade's edge: SPEC's straw, G 1 MPa, struck end-on at the tips' 14 m/s
+# overlaps 0.82 of its radius by Hertz impact alone.) And without a hood the up-cut rotor
+# throws the tilled layer ahead of it: read the burying rate with its straw balance
+# (summary.json warnings).
+# check_scenes: expect exit 3 (a soil and a straw sphere pressed 0.5 of their radii's sum into each other at 2.34 s)
 #   tilth prepare scenes/m2_rotor.yaml      (once: fills, settles, strews; 108 s)
-#   tilth run scenes/m2_rotor.yaml      (stops at 2.258 s after 23 min here, 2 threads)
+#   tilth run scenes/m2_rotor.yaml      (stops at 2.344 s after 43 min here, 2 threads, with builds beside it)
 # SPEC's bond set on the same bed (stops as said):
 #   tilth run scenes/m2_rotor.yaml --set 'bed.bonds={material: soil, cross: straw,
 #     normal_stiffness: 1.723e8 N/m^3, shear_stiffness: 9.075e7 N/m^3,
