@@ -137,10 +137,8 @@ void Summary::set_run(const couple::Simulation& sim, double wall_seconds) {
           "bed.dt)",
           b.max_mesh_sweep, b.max_mesh_sweep_speed, b.max_mesh_sweep_time, model_.bed->dem->dt(),
           dem::kMeshSweepWarn));
-  }
-  // Contacts held past a part's face (dem/mesh/mesh_contact.h): the run went on where a
-  // sphere would have passed through, with Hertz's force beyond the overlap it is made for.
-  if (sim.has_bed() && sim.walls()) {
+    // Contacts held past a part's face (dem/mesh/mesh_contact.h): the run went on where a
+    // sphere would have passed through, with Hertz's force beyond the overlap it is made for.
     post::Json held = post::Json::object();
     for (const dem::MeshBody& body : sim.walls()->walls().bodies) {
       if (body.held_steps == 0) continue;

@@ -167,8 +167,8 @@ std::size_t sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& centre, d
       // was found on (exact for faces; equal to round-off for edges and vertices).
       const Vec3& n = mesh.normal(c.triangle);
       const double s = (centre - mesh.vertex(mesh.triangle(c.triangle)[0])).dot(n);
-      if (!(s > 0.0) && !(c.feature < nt && s > -radius && is_held(mesh, c.triangle, held)))
-        continue;
+      // A face behind its plane got here only as a held face (step 2: the same s).
+      if (!(s > 0.0) && c.feature >= nt) continue;
       m.point = centre - s * n;
       m.normal = n;
       m.overlap = radius - s;

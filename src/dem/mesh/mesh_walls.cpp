@@ -37,6 +37,12 @@ namespace {
 // so the wrench (and the particles) do not depend on the number of threads.
 // The riskier of two contacts (ties to the lower particle index: thread-independent), and
 // the deeper overlap of the two.
+// The first history entry with a key not below `key` (history is sorted by key).
+std::vector<MeshBody::History>::const_iterator history_from(const MeshBody& b, std::uint64_t key) {
+  return std::lower_bound(b.history.begin(), b.history.end(), key,
+                          [](const MeshBody::History& e, std::uint64_t kk) { return e.key < kk; });
+}
+
 void keep_riskier(MeshOverlap& into, const MeshOverlap& c) {
   const double deepest = std::max(into.deepest, c.deepest);
   const std::uint64_t held = into.held + c.held;
@@ -145,10 +151,13 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
         t.held.clear();
         const TriangleMesh& tm = b.wall.mesh();
         const std::uint64_t first = static_cast<std::uint64_t>(s.id[i]) << 32;
-        for (auto it = std::lower_bound(
-                 b.history.begin(), b.history.end(), first,
-                 [](const MeshBody::History&e, std::uint64_t kk) { return e.key < kk; });
-             it != b.history.end() && (it->key >> 32) == s.id[i]; ++it) {
+        // Why the faces around an edge or corner: they hold a sphere driven over it.
+        auto hold_faces = [&](std::span<const std::uint32_t> faces) {
+          for (std::uint32_t f : faces)
+            t.held.push_back(feature_key(FeatureKind::kPatch, tm.triangle_patch(f)));
+        };
+        for (auto it = history_from(b, first); it != b.history.end() && (it->key >> 32) == s.id[i];
+             ++it) {
           const auto feature = static_cast<std::uint32_t>(it->key);
           const std::uint32_t index = feature_index(feature);
           switch (feature_kind(feature)) {
@@ -156,12 +165,10 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
               t.held.push_back(feature);
               break;
             case FeatureKind::kEdge:
-              for (std::uint32_t f : tm.edge_faces(index))
-                t.held.push_back(feature_key(FeatureKind::kPatch, tm.triangle_patch(f)));
+              hold_faces(tm.edge_faces(index));
               break;
             case FeatureKind::kVertex:
-              for (std::uint32_t f : tm.vertex_faces(index))
-                t.held.push_back(feature_key(FeatureKind::kPatch, tm.triangle_patch(f)));
+              hold_faces(tm.vertex_faces(index));
               break;
           }
         }
@@ -197,9 +204,7 @@ MeshOverlap body_forces(const Model& model, State& s, MeshWalls& mw, MeshBody& b
                              wzi - ow * wall_omega.z()};
         const std::uint64_t key = (static_cast<std::uint64_t>(s.id[i]) << 32) | mc.feature;
         MeshBody::History h{key, {0.0, 0.0, 0.0}};
-        auto it = std::lower_bound(
-            b.history.begin(), b.history.end(), key,
-            [](const MeshBody::History& e, std::uint64_t kk) { return e.key < kk; });
+        const auto it = history_from(b, key);
         if (it != b.history.end() && it->key == key) h = *it;
         ContactResult r;
         contact_force<Rolling>(prow[static_cast<std::size_t>(s.material[i]) * nm], d, ri, s.mass[i],
